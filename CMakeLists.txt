@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.16)
+project(romeo)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib message_generation
+  std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  tf2 tf2_ros)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+
+add_message_files(FILES DriveCommand.msg DcxState.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES romeo_core romeo_ros
+  CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
+                 visualization_msgs tf2 tf2_ros
+  DEPENDS EIGEN3 OCTOMAP)
+
+set(ROMEO_WARNINGS -Wall -Wextra)
+
+# --- romeo_core: the ROS-free model, noise, casting and protocol code (std, Eigen, OctoMap) ---
+add_library(romeo_core
+  src/core/ackermann.cpp
+  src/core/command_guard.cpp
+  src/core/config_check.cpp
+  src/core/dcx_sensor.cpp
+  src/core/ham_args.cpp
+  src/core/kinematics.cpp
+  src/core/motion_config.cpp
+  src/core/odometry_integrator.cpp
+  src/core/vehicle_config.cpp
+  src/core/vehicle_model.cpp)
+target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES})
+target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
+
+# --- romeo_ros: node handles, parameters, publishers, tf ---
+add_library(romeo_ros
+  src/ros/dead_reckoning.cpp
+  src/ros/ground_truth_tf.cpp
+  src/ros/motion_simulator.cpp
+  src/ros/params.cpp)
+target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
+target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})
+add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+
+# --- nodelets: a few lines each on top of romeo_ros ---
+add_library(romeo_nodelets
+  src/nodelets/ground_truth_tf_nodelet.cpp
+  src/nodelets/motion_simulator_nodelet.cpp
+  src/nodelets/odometry_nodelet.cpp)
+target_link_libraries(romeo_nodelets romeo_ros)
+target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
+
+# --- executables ---
+add_executable(ham_simulator src/ham_simulator.cpp)
+target_link_libraries(ham_simulator romeo_core)
+target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
+
+install(TARGETS romeo_core romeo_ros romeo_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS ham_simulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch urdf maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+  include(test/tests.cmake)
+endif()

@@ -1,0 +1,20 @@
+# romeo/MotionSimulator parameters (private namespace of the nodelet). SI units, radians.
+# Vehicle figures are ROMEO-4R-class assumptions (REFERENCE.md); keep urdf/romeo.urdf in step.
+wheelbase: 1.65                # D (m): curvature = tan(steering angle) / D
+track: 1.20                    # m, left-right wheel distance (joint_states, Ackermann angles)
+wheel_radius: 0.28             # m
+min_speed: -1.0                # m/s, speed reference lower limit (reverse)
+max_speed: 5.0                 # m/s, speed reference upper limit
+max_steering_angle: 0.5235987755982988   # rad (30 deg): |curvature| <= tan(30 deg)/1.65 = 0.350 1/m
+speed_time_constant: 1.0       # T_v (s), traction first-order lag
+curvature_time_constant: 0.4   # T_gamma (s), steering first-order lag
+rate_limits: false             # true: also limit the references' rates of change
+max_acceleration: 1.0          # m/s^2 while |speed reference| grows
+max_deceleration: 2.0          # m/s^2 while |speed reference| shrinks
+max_steering_rate: 0.35        # rad/s of the steering-angle reference
+control_period: 0.05           # T_CONTROL (s): model step and dcx/ground_truth/joint_states period
+cmd_timeout: 0.5               # s without a valid cmd -> speed reference 0, steering held
+dcx_speed_noise: 0.01          # m/s, sigma of the measured speed (assumption)
+dcx_steering_noise: 0.001      # rad, sigma of the steering angle before quantisation (assumption)
+traction_ticks_per_meter: 10000.0   # traction encoder resolution (assumption)
+steering_ticks_per_radian: 2000.0   # steering encoder resolution (assumption)

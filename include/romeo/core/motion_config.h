@@ -1,0 +1,29 @@
+// Everything the motion simulator needs, validated in one place.
+#ifndef ROMEO_CORE_MOTION_CONFIG_H
+#define ROMEO_CORE_MOTION_CONFIG_H
+
+#include <cstdint>
+
+#include "romeo/core/dcx_sensor.h"
+#include "romeo/core/kinematics.h"
+#include "romeo/core/vehicle_config.h"
+
+namespace romeo
+{
+
+/// Configuration of one simulated vehicle's motion and motor-controller data.
+struct MotionConfig
+{
+  VehicleConfig vehicle;
+  DcxConfig dcx;
+  double control_period = 0.05;  ///< T_CONTROL (s): model step and dcx period
+  double cmd_timeout = 0.5;      ///< watchdog (s): speed reference -> 0 after this long without a command
+  SeedPose initial_pose;         ///< seed frame: x, y (m), theta (rad from +Y, CCW)
+  std::uint64_t seed = 0;        ///< base seed of every noise stream
+
+  void validate() const;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_MOTION_CONFIG_H

@@ -1,0 +1,71 @@
+// Dead reckoning from the motor controller (speed, curvature) and, when available, a gyro's yaw rate.
+// Frame: odom, REP-103 (x forward at start, y left, yaw from +x CCW, rad); the odom frame coincides
+// with the vehicle's pose at the first sample. Times are message stamps in seconds.
+#ifndef ROMEO_CORE_ODOMETRY_INTEGRATOR_H
+#define ROMEO_CORE_ODOMETRY_INTEGRATOR_H
+
+#include <Eigen/Core>
+
+namespace romeo
+{
+
+/// Error growth of the dead reckoning (assumptions, to be tuned on the vehicle).
+struct OdometryConfig
+{
+  double distance_noise = 0.01;          ///< sigma of path length per metre travelled (fraction)
+  double heading_noise = 0.005;          ///< heading random walk when heading comes from curvature (rad/sqrt(m))
+  double gyro_noise_density = 2.0e-5;    ///< heading random walk when heading comes from the gyro (rad/sqrt(s))
+  double speed_sigma = 0.02;             ///< sigma of the reported forward speed (m/s)
+  double yaw_rate_sigma = 0.01;          ///< sigma of the reported yaw rate (rad/s)
+  double gyro_timeout = 0.2;             ///< gyro data older than this (s) is not used for heading
+
+  void validate() const;
+};
+
+/// The estimate after a motor-controller sample.
+struct OdometryEstimate
+{
+  double x = 0.0;      ///< m, odom frame
+  double y = 0.0;      ///< m, odom frame
+  double yaw = 0.0;    ///< rad, odom frame, REP-103
+  double speed = 0.0;  ///< m/s along base_link x
+  double yaw_rate = 0.0;                                   ///< rad/s about base_link z
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();    ///< of (x, y, yaw)
+  bool heading_from_gyro = false;
+};
+
+/// Integrates motor-controller samples (and gyro rates) into a pose with a covariance.
+class OdometryIntegrator
+{
+public:
+  explicit OdometryIntegrator(const OdometryConfig& config);
+
+  /// A gyro sample at time t (s): yaw rate (rad/s, + CCW) averaged over the time since the last one.
+  void addGyro(double t, double yaw_rate);
+  /// A motor-controller sample at time t (s): speed (m/s) averaged over the last period and the
+  /// curvature (1/m) at t. Returns false, and changes nothing, for a non-finite sample or a stamp that
+  /// does not advance. The first sample only starts the clock.
+  bool addDcx(double t, double speed, double curvature);
+  /// Restarts at the origin with zero covariance (e.g. after time jumped backwards).
+  void reset();
+
+  const OdometryEstimate& estimate() const { return estimate_; }
+
+private:
+  double gyroAngleAt(double t) const;
+
+  OdometryConfig config_;
+  OdometryEstimate estimate_;
+  bool started_ = false;
+  double last_t_ = 0.0;
+  double last_curvature_ = 0.0;
+  bool have_gyro_ = false;
+  double gyro_t_ = 0.0;
+  double gyro_rate_ = 0.0;
+  double gyro_angle_ = 0.0;        ///< integral of the gyro rate up to gyro_t_ (rad)
+  double gyro_angle_at_dcx_ = 0.0; ///< gyroAngleAt(last_t_)
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_ODOMETRY_INTEGRATOR_H

@@ -1,0 +1,54 @@
+// ROS side of the odometry, identical in simulation and on the vehicle: dcx (and optionally gyro) in,
+// nav_msgs/Odometry on `odom` and the tf <ns>/odom -> <ns>/base_link out.
+#ifndef ROMEO_ROS_DEAD_RECKONING_H
+#define ROMEO_ROS_DEAD_RECKONING_H
+
+#include <string>
+
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "romeo/DcxState.h"
+#include "romeo/core/odometry_integrator.h"
+#include "romeo/ros/params.h"
+
+namespace romeo
+{
+
+/// Odometry parameters besides the frames.
+struct DeadReckoningConfig
+{
+  OdometryConfig odometry;
+  bool use_gyro = false;   ///< take heading from the `gyro` topic (sensor_msgs/Imu angular_velocity.z)
+  bool publish_tf = true;  ///< broadcast odom -> base_link
+};
+
+/// Reads and validates the odometry parameters from the private node handle.
+DeadReckoningConfig readDeadReckoningConfig(const ros::NodeHandle& private_nh);
+
+/// Integrates dcx (and gyro) messages and publishes the estimate.
+class DeadReckoning
+{
+public:
+  DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& config, const RobotFrames& frames,
+                const std::string& log_name);
+
+private:
+  void dcxCb(const DcxState::ConstPtr& msg);
+  void gyroCb(const sensor_msgs::Imu::ConstPtr& msg);
+
+  DeadReckoningConfig config_;
+  RobotFrames frames_;
+  std::string log_name_;
+  OdometryIntegrator integrator_;
+  double last_stamp_ = -1.0;
+
+  ros::Subscriber dcx_sub_, gyro_sub_;
+  ros::Publisher odom_pub_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_DEAD_RECKONING_H

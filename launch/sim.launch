@@ -1,0 +1,29 @@
+<!-- Simulated ROMEO-4R: `roslaunch romeo sim.launch robot_id:=3 x:=10 y:=-5 orientation_deg:=90`
+     is the seed's `ROMEO_HAM_SIMULATOR 3 10 -5 90` (also `rosrun romeo ham_simulator 3 10 -5 90`).
+     One nodelet manager (romeo<id>/manager) runs the vehicle's nodelets. -->
+<launch>
+  <arg name="robot_id" default="1"/>
+  <arg name="x" default="0.0"/>                 <!-- m, world frame `map` (ENU) -->
+  <arg name="y" default="0.0"/>                 <!-- m -->
+  <arg name="orientation_deg" default="0.0"/>   <!-- degrees from +Y, CCW (seed); REP-103 yaw = this + 90 -->
+  <arg name="seed" default="0"/>                <!-- base seed of every noise stream -->
+  <arg name="use_gyro" default="false"/>
+  <arg name="truth_tf" default="true"/>
+  <arg name="ns" default="romeo$(arg robot_id)"/>
+
+  <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
+    <param name="num_worker_threads" value="2"/>
+  </node>
+
+  <include file="$(find romeo)/launch/vehicle.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="manager" value="manager"/>
+    <arg name="x" value="$(arg x)"/>
+    <arg name="y" value="$(arg y)"/>
+    <arg name="orientation_deg" value="$(arg orientation_deg)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="use_gyro" value="$(arg use_gyro)"/>
+    <arg name="truth_tf" value="$(arg truth_tf)"/>
+    <arg name="ns" value="$(arg ns)"/>
+  </include>
+</launch>

@@ -1,0 +1,40 @@
+<!-- One ROMEO-4R vehicle's simulation nodelets, loaded into an existing nodelet manager.
+     Included by sim.launch (one vehicle, its own manager) and later by fleet launches (one shared manager).
+     Everything lives in namespace romeo<robot_id>; frames are romeo<robot_id>/... -->
+<launch>
+  <arg name="robot_id" default="1"/>
+  <arg name="manager" default="manager"/>       <!-- nodelet manager, resolved inside the robot namespace -->
+  <arg name="x" default="0.0"/>                 <!-- m, world frame `map` -->
+  <arg name="y" default="0.0"/>                 <!-- m -->
+  <arg name="orientation_deg" default="0.0"/>   <!-- degrees from +Y, CCW (seed); REP-103 yaw = this + 90 -->
+  <arg name="seed" default="0"/>
+  <arg name="use_gyro" default="false"/>
+  <arg name="truth_tf" default="true"/>         <!-- simulation-only map -> odom so rviz shows the true pose -->
+  <arg name="ns" default="romeo$(arg robot_id)"/>
+
+  <group ns="$(arg ns)">
+    <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
+    <param name="frame_prefix" value="$(arg ns)"/>
+
+    <node pkg="nodelet" type="nodelet" name="motion" args="load romeo/MotionSimulator $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>
+      <param name="x" type="double" value="$(arg x)"/>
+      <param name="y" type="double" value="$(arg y)"/>
+      <param name="orientation_deg" type="double" value="$(arg orientation_deg)"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
+    </node>
+
+    <node pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/odometry.yaml" command="load"/>
+      <param name="use_gyro" value="$(arg use_gyro)"/>
+    </node>
+
+    <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
+          args="load romeo/GroundTruthTf $(arg manager)" output="screen"/>
+
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <param name="tf_prefix" value="$(arg ns)"/>
+      <param name="publish_frequency" value="20.0"/>
+    </node>
+  </group>
+</launch>

@@ -1,0 +1,13 @@
+<class_libraries>
+  <library path="lib/libromeo_nodelets">
+    <class name="romeo/MotionSimulator" type="romeo::MotionSimulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>The seed's vehicle model stepped every control_period: cmd in; dcx, ground_truth, joint_states out.</description>
+    </class>
+    <class name="romeo/Odometry" type="romeo::OdometryNodelet" base_class_type="nodelet::Nodelet">
+      <description>Dead reckoning from dcx (and gyro): odom and the odom -> base_link transform.</description>
+    </class>
+    <class name="romeo/GroundTruthTf" type="romeo::GroundTruthTfNodelet" base_class_type="nodelet::Nodelet">
+      <description>Simulation only: map -> odom from ground_truth and odom, so rviz shows the true pose.</description>
+    </class>
+  </library>
+</class_libraries>

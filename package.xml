@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>romeo</name>
+  <version>0.1.0</version>
+  <description>
+    Simulator of the Hardware Abstraction Module (HAM) of ROMEO-4R, an Ackermann-steered electric
+    vehicle: the seed's kinematic and dynamic model, motor-controller, GPS and gyro data, and laser
+    and sonar casters against a 3-D OctoMap world, as nodelets with the same topics as the hardware.
+  </description>
+  <maintainer email="romeo@example.org">romeo developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>eigen</depend>
+  <depend>octomap</depend>
+
+  <exec_depend>robot_state_publisher</exec_depend>
+  <depend>roslaunch</depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelets.xml"/>
+  </export>
+</package>

@@ -1,0 +1,47 @@
+# Sourced by start_sim and run_tests: installs what is missing from Debian 12's own archive (ROS 1 is
+# packaged there: no /opt/ros, no rosdep), then builds romeo in Release in the git-ignored workspace
+# .ws/ inside the checkout. Idempotent: no apt call when everything is installed, incremental build.
+
+ROMEO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+ROMEO_WS="$ROMEO_ROOT/.ws"
+# pyenv's python3 comes first on PATH on some machines and lacks catkin_pkg.
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
+
+ROMEO_DEBS=(
+  build-essential cmake catkin ros-base-dev
+  libnodeletlib-dev libnodelet-dev libnodeletlib-tools pluginlib-dev
+  libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev tf2-tools
+  libstd-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
+  libros-rosgraph-msgs-dev
+  python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs
+  liburdf-dev ros-robot-state-publisher liburdfdom-tools
+  liboctomap-dev octomap-tools libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libpng-dev
+  librostest-dev python3-rostest libgtest-dev libgmock-dev rosbash
+)
+
+romeo_install_debs() {
+  local missing=()
+  local p
+  for p in "${ROMEO_DEBS[@]}"; do
+    dpkg-query -W -f='${db:Status-Abbrev}' "$p" 2>/dev/null | grep -q '^ii' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "romeo: installing ${#missing[@]} Debian packages: ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo[@]}" apt-get update -qq
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+romeo_build() {
+  mkdir -p "$ROMEO_WS/src"
+  [ -L "$ROMEO_WS/src/romeo" ] || ln -s ../.. "$ROMEO_WS/src/romeo"
+  catkin_make -C "$ROMEO_WS" -j"$(nproc)" \
+    -DCMAKE_BUILD_TYPE=Release \
+    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
+  # setup.bash reads unset variables; it must not run under `set -u`.
+  set +u
+  # shellcheck disable=SC1091
+  source "$ROMEO_WS/devel/setup.bash"
+}

@@ -1,0 +1,107 @@
+#include "romeo/core/odometry_integrator.h"
+
+#include <cmath>
+
+#include "romeo/core/config_check.h"
+#include "romeo/core/kinematics.h"
+
+namespace romeo
+{
+
+void OdometryConfig::validate() const
+{
+  requireNonNegative("distance_noise", distance_noise);
+  requireNonNegative("heading_noise", heading_noise);
+  requireNonNegative("gyro_noise_density", gyro_noise_density);
+  requireNonNegative("speed_sigma", speed_sigma);
+  requireNonNegative("yaw_rate_sigma", yaw_rate_sigma);
+  requirePositive("gyro_timeout", gyro_timeout);
+}
+
+OdometryIntegrator::OdometryIntegrator(const OdometryConfig& config) : config_(config)
+{
+}
+
+void OdometryIntegrator::reset()
+{
+  *this = OdometryIntegrator(config_);
+}
+
+void OdometryIntegrator::addGyro(double t, double yaw_rate)
+{
+  if (!std::isfinite(t) || !std::isfinite(yaw_rate))
+    return;
+  if (have_gyro_ && t > gyro_t_)
+    gyro_angle_ += yaw_rate * (t - gyro_t_);  // the sample is the mean rate over the interval it closes
+  if (!have_gyro_ || t > gyro_t_)
+  {
+    gyro_t_ = t;
+    gyro_rate_ = yaw_rate;
+  }
+  have_gyro_ = true;
+}
+
+double OdometryIntegrator::gyroAngleAt(double t) const
+{
+  // Samples and motor-controller stamps are not aligned: hold the last rate up to t.
+  return gyro_angle_ + gyro_rate_ * (t - gyro_t_);
+}
+
+bool OdometryIntegrator::addDcx(double t, double speed, double curvature)
+{
+  if (!std::isfinite(t) || !std::isfinite(speed) || !std::isfinite(curvature))
+    return false;
+  const bool gyro_fresh = have_gyro_ && std::fabs(t - gyro_t_) <= config_.gyro_timeout;
+  if (!started_)
+  {
+    started_ = true;
+    last_t_ = t;
+    last_curvature_ = curvature;
+    gyro_angle_at_dcx_ = have_gyro_ ? gyroAngleAt(t) : 0.0;
+    estimate_.speed = speed;
+    estimate_.yaw_rate = speed * curvature;
+    return true;
+  }
+  const double dt = t - last_t_;
+  if (!(dt > 0.0))
+    return false;
+
+  // The speed is the period's mean (from encoder counts), the curvature a snapshot: average the
+  // curvature over the period so that constant steering gives an exact arc.
+  const double ds = speed * dt;
+  double dtheta = ds * 0.5 * (curvature + last_curvature_);
+  const double gyro_angle = have_gyro_ ? gyroAngleAt(t) : 0.0;
+  if (gyro_fresh)
+    dtheta = gyro_angle - gyro_angle_at_dcx_;
+  gyro_angle_at_dcx_ = gyro_angle;
+
+  const double yaw0 = estimate_.yaw;
+  const SeedPose next = advanceArc(SeedPose{ estimate_.x, estimate_.y, seedThetaFromRep103(yaw0) }, ds, dtheta);
+
+  // Covariance: linearised about the mid-arc heading, with path-length and heading increments as the
+  // independent noise sources.
+  const double mid = yaw0 + 0.5 * dtheta;
+  const double c = std::cos(mid), s = std::sin(mid);
+  Eigen::Matrix3d f = Eigen::Matrix3d::Identity();
+  f(0, 2) = -ds * s;
+  f(1, 2) = ds * c;
+  Eigen::Matrix<double, 3, 2> g;
+  g << c, -0.5 * ds * s, s, 0.5 * ds * c, 0.0, 1.0;
+  const double var_s = std::pow(config_.distance_noise * ds, 2);
+  const double var_theta = gyro_fresh ? config_.gyro_noise_density * config_.gyro_noise_density * dt :
+                                        std::pow(config_.heading_noise, 2) * std::fabs(ds);
+  const Eigen::Vector2d q(var_s, var_theta);
+  estimate_.covariance = f * estimate_.covariance * f.transpose() + g * q.asDiagonal() * g.transpose();
+
+  estimate_.x = next.x;
+  estimate_.y = next.y;
+  estimate_.yaw = rep103YawFromSeed(next.theta);
+  estimate_.speed = speed;
+  estimate_.yaw_rate = dtheta / dt;
+  estimate_.heading_from_gyro = gyro_fresh;
+  last_t_ = t;
+  last_curvature_ = curvature;
+  return true;
+}
+
+}  // namespace romeo

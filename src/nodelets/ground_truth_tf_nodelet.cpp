@@ -1,0 +1,24 @@
+// romeo/GroundTruthTf: simulation-only map -> odom so rviz shows the true pose (see ground_truth_tf.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/ground_truth_tf.h"
+
+namespace romeo
+{
+
+class GroundTruthTfNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] { return std::make_unique<GroundTruthTf>(getNodeHandle()); });
+  }
+  std::unique_ptr<GroundTruthTf> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::GroundTruthTfNodelet, nodelet::Nodelet)

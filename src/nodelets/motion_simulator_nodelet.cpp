@@ -1,0 +1,27 @@
+// romeo/MotionSimulator: the seed's vehicle model and control thread (see motion_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/motion_simulator.h"
+
+namespace romeo
+{
+
+class MotionSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(getPrivateNodeHandle()),
+                                               RobotFrames::read(getPrivateNodeHandle()), getName());
+    });
+  }
+  std::unique_ptr<MotionSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::MotionSimulatorNodelet, nodelet::Nodelet)

@@ -1,0 +1,106 @@
+#include "romeo/ros/dead_reckoning.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+namespace romeo
+{
+namespace
+{
+// Variance of the dimensions a planar odometry does not measure (diff_drive_controller's choice).
+constexpr double kUnmeasured = 1e6;
+// The no-slip model says the lateral speed is zero; a small variance keeps filters well-conditioned.
+constexpr double kLateralSpeedVariance = 1e-4;
+}  // namespace
+
+DeadReckoningConfig readDeadReckoningConfig(const ros::NodeHandle& pnh)
+{
+  DeadReckoningConfig c;
+  readParam(pnh, "distance_noise", c.odometry.distance_noise);
+  readParam(pnh, "heading_noise", c.odometry.heading_noise);
+  readParam(pnh, "gyro_noise_density", c.odometry.gyro_noise_density);
+  readParam(pnh, "speed_sigma", c.odometry.speed_sigma);
+  readParam(pnh, "yaw_rate_sigma", c.odometry.yaw_rate_sigma);
+  readParam(pnh, "gyro_timeout", c.odometry.gyro_timeout);
+  readParam(pnh, "use_gyro", c.use_gyro);
+  readParam(pnh, "publish_tf", c.publish_tf);
+  c.odometry.validate();
+  return c;
+}
+
+DeadReckoning::DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& config, const RobotFrames& frames,
+                             const std::string& log_name)
+  : config_(config), frames_(frames), log_name_(log_name), integrator_(config.odometry)
+{
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  dcx_sub_ = nh.subscribe("dcx", 20, &DeadReckoning::dcxCb, this, ros::TransportHints().tcpNoDelay());
+  if (config_.use_gyro)
+    gyro_sub_ = nh.subscribe("gyro", 50, &DeadReckoning::gyroCb, this, ros::TransportHints().tcpNoDelay());
+}
+
+void DeadReckoning::gyroCb(const sensor_msgs::Imu::ConstPtr& msg)
+{
+  integrator_.addGyro(msg->header.stamp.toSec(), msg->angular_velocity.z);
+}
+
+void DeadReckoning::dcxCb(const DcxState::ConstPtr& msg)
+{
+  const double t = msg->header.stamp.toSec();
+  if (last_stamp_ >= 0.0 && t < last_stamp_)
+  {
+    // Time went backwards (a bag looped, or sim time restarted): start again rather than integrate
+    // a negative interval.
+    ROS_WARN("[%s] dcx stamp went back %.3f s: odometry reset", log_name_.c_str(), last_stamp_ - t);
+    integrator_.reset();
+  }
+  if (!integrator_.addDcx(t, msg->speed, msg->curvature))
+  {
+    ROS_ERROR_THROTTLE(1.0, "[%s] ignored a dcx sample (non-finite, or repeated stamp %.3f)", log_name_.c_str(), t);
+    return;
+  }
+  last_stamp_ = t;
+  const OdometryEstimate& e = integrator_.estimate();
+
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, e.yaw);
+  nav_msgs::Odometry::Ptr odom(new nav_msgs::Odometry);
+  odom->header.stamp = msg->header.stamp;
+  odom->header.frame_id = frames_.odom;
+  odom->child_frame_id = frames_.base;
+  odom->pose.pose.position.x = e.x;
+  odom->pose.pose.position.y = e.y;
+  odom->pose.pose.orientation.x = q.x();
+  odom->pose.pose.orientation.y = q.y();
+  odom->pose.pose.orientation.z = q.z();
+  odom->pose.pose.orientation.w = q.w();
+  // Row-major 6x6 over (x, y, z, roll, pitch, yaw): the planar block from the integrator, the rest
+  // marked unmeasured.
+  auto& pc = odom->pose.covariance;
+  const int idx[3] = { 0, 1, 5 };
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      pc[idx[i] * 6 + idx[j]] = e.covariance(i, j);
+  pc[2 * 6 + 2] = pc[3 * 6 + 3] = pc[4 * 6 + 4] = kUnmeasured;
+  odom->twist.twist.linear.x = e.speed;
+  odom->twist.twist.angular.z = e.yaw_rate;
+  auto& tc = odom->twist.covariance;
+  tc[0] = config_.odometry.speed_sigma * config_.odometry.speed_sigma;
+  tc[7] = kLateralSpeedVariance;
+  tc[14] = tc[21] = tc[28] = kUnmeasured;
+  tc[35] = config_.odometry.yaw_rate_sigma * config_.odometry.yaw_rate_sigma;
+
+  if (config_.publish_tf)
+  {
+    geometry_msgs::TransformStamped tf;
+    tf.header = odom->header;
+    tf.child_frame_id = frames_.base;
+    tf.transform.translation.x = e.x;
+    tf.transform.translation.y = e.y;
+    tf.transform.rotation = odom->pose.pose.orientation;
+    tf_broadcaster_.sendTransform(tf);
+  }
+  odom_pub_.publish(odom);
+}
+
+}  // namespace romeo

@@ -1,0 +1,137 @@
+#include "romeo/ros/motion_simulator.h"
+
+#include <cmath>
+
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include "romeo/DcxState.h"
+#include "romeo/core/kinematics.h"
+#include "romeo/core/random.h"
+
+namespace romeo
+{
+
+MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
+{
+  MotionConfig c;
+  VehicleConfig& v = c.vehicle;
+  readParam(pnh, "wheelbase", v.wheelbase);
+  readParam(pnh, "track", v.track);
+  readParam(pnh, "wheel_radius", v.wheel_radius);
+  readParam(pnh, "min_speed", v.min_speed);
+  readParam(pnh, "max_speed", v.max_speed);
+  readParam(pnh, "max_steering_angle", v.max_steering_angle);
+  readParam(pnh, "speed_time_constant", v.speed_time_constant);
+  readParam(pnh, "curvature_time_constant", v.curvature_time_constant);
+  readParam(pnh, "rate_limits", v.rate_limits);
+  readParam(pnh, "max_acceleration", v.max_acceleration);
+  readParam(pnh, "max_deceleration", v.max_deceleration);
+  readParam(pnh, "max_steering_rate", v.max_steering_rate);
+  readParam(pnh, "dcx_speed_noise", c.dcx.speed_noise);
+  readParam(pnh, "dcx_steering_noise", c.dcx.steering_noise);
+  readParam(pnh, "traction_ticks_per_meter", c.dcx.traction_ticks_per_meter);
+  readParam(pnh, "steering_ticks_per_radian", c.dcx.steering_ticks_per_radian);
+  readParam(pnh, "control_period", c.control_period);
+  readParam(pnh, "cmd_timeout", c.cmd_timeout);
+  readParam(pnh, "x", c.initial_pose.x);
+  readParam(pnh, "y", c.initial_pose.y);
+  double orientation_deg = 0.0;
+  readParam(pnh, "orientation_deg", orientation_deg);
+  c.initial_pose.theta = orientation_deg * M_PI / 180.0;
+  readSeed(pnh, "seed", c.seed);
+  c.validate();
+  return c;
+}
+
+MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
+                                 const std::string& log_name)
+  : config_(config)
+  , frames_(frames)
+  , log_name_(log_name)
+  , model_(config.vehicle, config.initial_pose)
+  , guard_(config.vehicle, config.cmd_timeout)
+  , dcx_sensor_(config.dcx, config.vehicle, deriveSeed(config.seed, 0))
+{
+  dcx_pub_ = nh.advertise<DcxState>("dcx", 10);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  cmd_sub_ = nh.subscribe("cmd", 10, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
+  timer_ = nh.createTimer(ros::Duration(config_.control_period), &MotionSimulator::timerCb, this);
+}
+
+void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
+{
+  const CommandResult r = guard_.submit(ros::Time::now().toSec(), msg->speed, msg->curvature);
+  if (r.verdict == CommandVerdict::RejectedNonFinite)
+  {
+    ROS_ERROR_THROTTLE(1.0, "[%s] rejected a non-finite command (speed %f, curvature %f): ignored", log_name_.c_str(),
+                       msg->speed, msg->curvature);
+  }
+  else if (r.verdict == CommandVerdict::Clamped)
+  {
+    ROS_WARN_THROTTLE(1.0, "[%s] command (speed %.3f m/s, curvature %.4f 1/m) limited to (%.3f, %.4f)",
+                      log_name_.c_str(), msg->speed, msg->curvature, r.clamped.reference.speed,
+                      r.clamped.reference.curvature);
+  }
+}
+
+void MotionSimulator::timerCb(const ros::TimerEvent& event)
+{
+  // dt is the configured period, never a clock difference, so a run replays identically; the stamp
+  // is the tick's expected time, which advances by exactly one period per step.
+  const ros::Time stamp = event.current_expected;
+  const double t = stamp.toSec();
+  const bool timed_out = guard_.timedOut(t);
+  if (timed_out && !was_timed_out_)
+    ROS_WARN("[%s] no valid command for %.2f s: stopping", log_name_.c_str(), config_.cmd_timeout);
+  was_timed_out_ = timed_out;
+
+  const double distance_before = model_.state().distance;
+  model_.step(guard_.reference(t), config_.control_period);
+  wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);
+  publish(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+}
+
+void MotionSimulator::publish(const ros::Time& stamp, const DcxMeasurement& m)
+{
+  const VehicleState& s = model_.state();
+
+  DcxState::Ptr dcx(new DcxState);
+  dcx->header.stamp = stamp;
+  dcx->header.frame_id = frames_.base;
+  dcx->speed = m.speed;
+  dcx->curvature = m.curvature;
+  dcx->steering_angle = m.steering_angle;
+  dcx->traction_ticks = m.traction_ticks;
+  dcx->steering_ticks = m.steering_ticks;
+  dcx_pub_.publish(dcx);
+
+  nav_msgs::Odometry::Ptr truth(new nav_msgs::Odometry);
+  truth->header.stamp = stamp;
+  truth->header.frame_id = frames_.world;
+  truth->child_frame_id = frames_.base;
+  truth->pose.pose.position.x = s.pose.x;
+  truth->pose.pose.position.y = s.pose.y;
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, rep103YawFromSeed(s.pose.theta));
+  truth->pose.pose.orientation.x = q.x();
+  truth->pose.pose.orientation.y = q.y();
+  truth->pose.pose.orientation.z = q.z();
+  truth->pose.pose.orientation.w = q.w();
+  truth->twist.twist.linear.x = s.speed;
+  truth->twist.twist.angular.z = s.yaw_rate;
+  truth_pub_.publish(truth);  // covariances stay zero: this is the truth
+
+  sensor_msgs::JointState::Ptr joints(new sensor_msgs::JointState);
+  joints->header.stamp = stamp;
+  const SteeringAngles steer = ackermannAngles(config_.vehicle, s.curvature);
+  joints->name = { "front_left_steering_joint", "front_right_steering_joint", "front_left_wheel_joint",
+                   "front_right_wheel_joint",   "rear_left_wheel_joint",      "rear_right_wheel_joint" };
+  joints->position = { steer.left,           steer.right,          wheel_spin_.front_left,
+                       wheel_spin_.front_right, wheel_spin_.rear_left, wheel_spin_.rear_right };
+  joints_pub_.publish(joints);
+}
+
+}  // namespace romeo

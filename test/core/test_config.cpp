@@ -1,0 +1,115 @@
+// Every configuration struct rejects nonsense by the parameter's name.
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "romeo/core/config_check.h"
+#include "romeo/core/motion_config.h"
+#include "romeo/core/odometry_integrator.h"
+
+namespace romeo
+{
+namespace
+{
+
+std::string rejectedParam(const std::function<void()>& validate)
+{
+  try
+  {
+    validate();
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(e.param()), std::string::npos) << "message must name the parameter";
+    return e.param();
+  }
+  return "";
+}
+
+template <typename Config>
+std::string rejected(Config c, const std::function<void(Config&)>& spoil)
+{
+  spoil(c);
+  return rejectedParam([&c] { c.validate(); });
+}
+
+TEST(Config, DefaultsAreValid)
+{
+  EXPECT_NO_THROW(MotionConfig().validate());
+  EXPECT_NO_THROW(OdometryConfig().validate());
+}
+
+TEST(Config, DefaultsMatchTheReferenceFigures)
+{
+  const MotionConfig m;
+  EXPECT_DOUBLE_EQ(m.vehicle.wheelbase, 1.65);
+  EXPECT_DOUBLE_EQ(m.vehicle.min_speed, -1.0);
+  EXPECT_DOUBLE_EQ(m.vehicle.max_speed, 5.0);
+  EXPECT_NEAR(m.vehicle.maxCurvature(), 0.35, 0.002);
+  EXPECT_DOUBLE_EQ(m.vehicle.speed_time_constant, 1.0);
+  EXPECT_DOUBLE_EQ(m.vehicle.curvature_time_constant, 0.4);
+  EXPECT_DOUBLE_EQ(m.control_period, 0.05);
+  EXPECT_DOUBLE_EQ(m.cmd_timeout, 0.5);
+}
+
+TEST(Config, VehicleNonsenseIsRejectedByName)
+{
+  using C = MotionConfig;
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.wheelbase = -1.65; }), "wheelbase");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.wheelbase = std::nan(""); }), "wheelbase");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.track = 0.0; }), "track");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.wheel_radius = -0.1; }), "wheel_radius");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.min_speed = 0.5; }), "min_speed");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_speed = -0.5; }), "max_speed");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_speed = 0.0; c.vehicle.min_speed = 0.0; }), "max_speed");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_steering_angle = 1.6; }), "max_steering_angle");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_steering_angle = 0.0; }), "max_steering_angle");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.speed_time_constant = 0.0; }), "speed_time_constant");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.curvature_time_constant = -1; }), "curvature_time_constant");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_acceleration = 0.0; }), "max_acceleration");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_deceleration = -2.0; }), "max_deceleration");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.vehicle.max_steering_rate = INFINITY; }), "max_steering_rate");
+}
+
+TEST(Config, MotionNonsenseIsRejectedByName)
+{
+  using C = MotionConfig;
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.control_period = 0.0; }), "control_period");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.control_period = 5.0; }), "control_period");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.cmd_timeout = 0.0; }), "cmd_timeout");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.initial_pose.x = NAN; }), "x");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.initial_pose.theta = INFINITY; }), "orientation_deg");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.dcx.speed_noise = -0.1; }), "speed_noise");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.dcx.steering_noise = NAN; }), "steering_noise");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.dcx.traction_ticks_per_meter = 0.0; }), "traction_ticks_per_meter");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.dcx.steering_ticks_per_radian = -3.0; }), "steering_ticks_per_radian");
+}
+
+TEST(Config, OdometryNonsenseIsRejectedByName)
+{
+  using C = OdometryConfig;
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.distance_noise = -0.1; }), "distance_noise");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.heading_noise = NAN; }), "heading_noise");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.gyro_noise_density = -1.0; }), "gyro_noise_density");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.speed_sigma = -1.0; }), "speed_sigma");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.yaw_rate_sigma = -1.0; }), "yaw_rate_sigma");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.gyro_timeout = 0.0; }), "gyro_timeout");
+}
+
+TEST(Config, ErrorMessageSaysWhatIsWrong)
+{
+  try
+  {
+    requirePositive("wheelbase", -1.0);
+    FAIL() << "no exception";
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_STREQ(e.what(), "parameter 'wheelbase': must be > 0 (got -1)");
+  }
+}
+
+}  // namespace
+}  // namespace romeo
