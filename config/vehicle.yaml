@@ -12,7 +12,8 @@ rate_limits: false             # true: also limit the references' rates of chang
 max_acceleration: 1.0          # m/s^2 while |speed reference| grows
 max_deceleration: 2.0          # m/s^2 while |speed reference| shrinks
 max_steering_rate: 0.35        # rad/s of the steering-angle reference
-control_period: 0.05           # T_CONTROL (s): model step and dcx/ground_truth/joint_states period
+step_period: 0.01              # s, physics step: the heartbeat; ground_truth is published every step
+control_period: 0.05           # T_CONTROL (s): dcx and joint_states period, a multiple of step_period
 cmd_timeout: 0.5               # s without a valid cmd -> speed reference 0, steering held
 dcx_speed_noise: 0.01          # m/s, sigma of the measured speed (assumption)
 dcx_steering_noise: 0.001      # rad, sigma of the steering angle before quantisation (assumption)

@@ -13,6 +13,27 @@ catkin_add_gtest(romeo_core_tests
 target_link_libraries(romeo_core_tests romeo_core gtest_main)
 target_compile_options(romeo_core_tests PRIVATE ${ROMEO_WARNINGS})
 
+catkin_add_gtest(romeo_sensor_model_tests
+  test/core/test_gauss_markov.cpp
+  test/core/test_geodesy.cpp
+  test/core/test_gnss_model.cpp
+  test/core/test_gyro_model.cpp)
+target_link_libraries(romeo_sensor_model_tests romeo_core gtest_main)
+target_compile_options(romeo_sensor_model_tests PRIVATE ${ROMEO_WARNINGS})
+
+catkin_add_gtest(romeo_codec_tests
+  test/core/test_dcx_protocol.cpp
+  test/core/test_dsp3000.cpp
+  test/core/test_nmea.cpp
+  test/core/test_nmea_encode.cpp
+  test/core/test_sick_lms.cpp
+  test/core/test_sonar_line.cpp)
+target_link_libraries(romeo_codec_tests romeo_core gtest_main)
+target_compile_options(romeo_codec_tests PRIVATE ${ROMEO_WARNINGS})
+# A real receiver's output (GPSD regression logs, BSD terms): see test/data/nmea/README.md.
+target_compile_definitions(romeo_codec_tests PRIVATE
+  ROMEO_GARMIN_LOG="${PROJECT_SOURCE_DIR}/test/data/nmea/garmin17n.log")
+
 # --- every launch file parses ---
 roslaunch_add_file_check(launch)
 
@@ -30,10 +51,11 @@ foreach(t arc watchdog nan_command ham_simulator)
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 
-# hztest on every sim.launch publisher at its configured rate
-foreach(topic_hz dcx:20 odom:20 ground_truth:20 joint_states:20)
-  string(REPLACE ":" ";" pair ${topic_hz})
-  list(GET pair 0 topic)
-  list(GET pair 1 hz)
-  add_rostest(test/ros/hz.test ARGS topic:=${topic} hz:=${hz} DEPENDENCIES romeo_nodelets)
+# hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
+foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1)
+  string(REPLACE ":" ";" spec ${spec})
+  list(GET spec 0 topic)
+  list(GET spec 1 hz)
+  list(GET spec 2 tolerance)
+  add_rostest(test/ros/hz.test ARGS topic:=${topic} hz:=${hz} hzerror:=${tolerance} DEPENDENCIES romeo_nodelets)
 endforeach()

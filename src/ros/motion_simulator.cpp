@@ -33,6 +33,7 @@ MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "dcx_steering_noise", c.dcx.steering_noise);
   readParam(pnh, "traction_ticks_per_meter", c.dcx.traction_ticks_per_meter);
   readParam(pnh, "steering_ticks_per_radian", c.dcx.steering_ticks_per_radian);
+  readParam(pnh, "step_period", c.step_period);
   readParam(pnh, "control_period", c.control_period);
   readParam(pnh, "cmd_timeout", c.cmd_timeout);
   readParam(pnh, "x", c.initial_pose.x);
@@ -58,7 +59,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
   cmd_sub_ = nh.subscribe("cmd", 10, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
-  timer_ = nh.createTimer(ros::Duration(config_.control_period), &MotionSimulator::timerCb, this);
+  timer_ = nh.createTimer(ros::Duration(config_.step_period), &MotionSimulator::timerCb, this);
 }
 
 void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
@@ -79,8 +80,8 @@ void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
 
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
 {
-  // dt is the configured period, never a clock difference, so a run replays identically; the stamp
-  // is the tick's expected time, which advances by exactly one period per step.
+  // dt is the configured step, never a clock difference, so a run replays identically; the stamp
+  // is the tick's expected time, which advances by exactly one step per tick.
   const ros::Time stamp = event.current_expected;
   const double t = stamp.toSec();
   const bool timed_out = guard_.timedOut(t);
@@ -89,15 +90,20 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
   was_timed_out_ = timed_out;
 
   const double distance_before = model_.state().distance;
-  model_.step(guard_.reference(t), config_.control_period);
+  model_.step(guard_.reference(t), config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);
-  publish(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+  // The seed's control thread: the motor controller reports once per control period.
+  if (++steps_since_control_ >= config_.stepsPerControl())
+  {
+    steps_since_control_ = 0;
+    publishControl(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+  }
+  publishTruth(stamp);
 }
 
-void MotionSimulator::publish(const ros::Time& stamp, const DcxMeasurement& m)
+void MotionSimulator::publishControl(const ros::Time& stamp, const DcxMeasurement& m)
 {
   const VehicleState& s = model_.state();
-
   DcxState::Ptr dcx(new DcxState);
   dcx->header.stamp = stamp;
   dcx->header.frame_id = frames_.base;
@@ -108,6 +114,19 @@ void MotionSimulator::publish(const ros::Time& stamp, const DcxMeasurement& m)
   dcx->steering_ticks = m.steering_ticks;
   dcx_pub_.publish(dcx);
 
+  sensor_msgs::JointState::Ptr joints(new sensor_msgs::JointState);
+  joints->header.stamp = stamp;
+  const SteeringAngles steer = ackermannAngles(config_.vehicle, s.curvature);
+  joints->name = { "front_left_steering_joint", "front_right_steering_joint", "front_left_wheel_joint",
+                   "front_right_wheel_joint",   "rear_left_wheel_joint",      "rear_right_wheel_joint" };
+  joints->position = { steer.left,           steer.right,          wheel_spin_.front_left,
+                       wheel_spin_.front_right, wheel_spin_.rear_left, wheel_spin_.rear_right };
+  joints_pub_.publish(joints);
+}
+
+void MotionSimulator::publishTruth(const ros::Time& stamp)
+{
+  const VehicleState& s = model_.state();
   nav_msgs::Odometry::Ptr truth(new nav_msgs::Odometry);
   truth->header.stamp = stamp;
   truth->header.frame_id = frames_.world;
@@ -123,15 +142,6 @@ void MotionSimulator::publish(const ros::Time& stamp, const DcxMeasurement& m)
   truth->twist.twist.linear.x = s.speed;
   truth->twist.twist.angular.z = s.yaw_rate;
   truth_pub_.publish(truth);  // covariances stay zero: this is the truth
-
-  sensor_msgs::JointState::Ptr joints(new sensor_msgs::JointState);
-  joints->header.stamp = stamp;
-  const SteeringAngles steer = ackermannAngles(config_.vehicle, s.curvature);
-  joints->name = { "front_left_steering_joint", "front_right_steering_joint", "front_left_wheel_joint",
-                   "front_right_wheel_joint",   "rear_left_wheel_joint",      "rear_right_wheel_joint" };
-  joints->position = { steer.left,           steer.right,          wheel_spin_.front_left,
-                       wheel_spin_.front_right, wheel_spin_.rear_left, wheel_spin_.rear_right };
-  joints_pub_.publish(joints);
 }
 
 }  // namespace romeo

@@ -51,6 +51,7 @@ TEST(Config, DefaultsMatchTheReferenceFigures)
   EXPECT_DOUBLE_EQ(m.vehicle.speed_time_constant, 1.0);
   EXPECT_DOUBLE_EQ(m.vehicle.curvature_time_constant, 0.4);
   EXPECT_DOUBLE_EQ(m.control_period, 0.05);
+  EXPECT_DOUBLE_EQ(m.step_period, 0.01);
   EXPECT_DOUBLE_EQ(m.cmd_timeout, 0.5);
 }
 
@@ -79,6 +80,14 @@ TEST(Config, MotionNonsenseIsRejectedByName)
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.control_period = 0.0; }), "control_period");
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.control_period = 5.0; }), "control_period");
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.cmd_timeout = 0.0; }), "cmd_timeout");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.0; }), "step_period");
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.03; }), "step_period");  // 0.05 / 0.03 is no integer
+  EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.1; }), "step_period");   // longer than control_period
+  C ok;
+  ok.step_period = 0.05;
+  EXPECT_NO_THROW(ok.validate());
+  EXPECT_EQ(ok.stepsPerControl(), 1);
+  EXPECT_EQ(C().stepsPerControl(), 5);
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.initial_pose.x = NAN; }), "x");
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.initial_pose.theta = INFINITY; }), "orientation_deg");
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.dcx.speed_noise = -0.1; }), "speed_noise");

@@ -40,7 +40,7 @@ TEST(Arc, ConstantCommandTracesTheAnalyticCircle)
   // Wait until the lags have settled (speed within 1 mm/s), then observe two more seconds.
   ASSERT_TRUE(waitFor([&] { return std::fabs(truth.last().twist.twist.linear.x - kSpeed) < 1e-3; }, 20.0));
   truth.clear();
-  ASSERT_TRUE(waitFor([&] { return truth.msgs().size() >= 40; }, 10.0));
+  ASSERT_TRUE(waitFor([&] { return truth.msgs().size() >= 200; }, 10.0));
 
   const double r = 1.0 / kCurvature;
   // The centre of the circle the vehicle is on now: one radius to the left of its heading.

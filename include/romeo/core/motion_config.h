@@ -16,12 +16,15 @@ struct MotionConfig
 {
   VehicleConfig vehicle;
   DcxConfig dcx;
-  double control_period = 0.05;  ///< T_CONTROL (s): model step and dcx period
+  double step_period = 0.01;     ///< physics step (s): the heartbeat; ground_truth is published every step
+  double control_period = 0.05;  ///< T_CONTROL (s): dcx and joint_states period, a multiple of step_period
   double cmd_timeout = 0.5;      ///< watchdog (s): speed reference -> 0 after this long without a command
   SeedPose initial_pose;         ///< seed frame: x, y (m), theta (rad from +Y, CCW)
   std::uint64_t seed = 0;        ///< base seed of every noise stream
 
   void validate() const;
+  /// Physics steps per control period (control_period / step_period, an integer after validate()).
+  int stepsPerControl() const;
 };
 
 }  // namespace romeo

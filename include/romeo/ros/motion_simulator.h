@@ -1,5 +1,7 @@
-// ROS side of the seed's control thread: every control_period it takes the guarded reference, steps
-// the vehicle model, and publishes the DCX data, the true pose and the joint states.
+// ROS side of the seed's control thread. Every step_period (the simulation's heartbeat) it steps the
+// vehicle model with the guarded reference and publishes the true pose; every control_period it
+// publishes the DCX data and the joint states. Sensor simulators take their timing from the
+// ground_truth stamps, so the whole vehicle follows this one clock.
 // Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out).
 #ifndef ROMEO_ROS_MOTION_SIMULATOR_H
 #define ROMEO_ROS_MOTION_SIMULATOR_H
@@ -34,7 +36,8 @@ public:
 private:
   void cmdCb(const DriveCommand::ConstPtr& msg);
   void timerCb(const ros::TimerEvent& event);
-  void publish(const ros::Time& stamp, const DcxMeasurement& dcx);
+  void publishControl(const ros::Time& stamp, const DcxMeasurement& dcx);
+  void publishTruth(const ros::Time& stamp);
 
   MotionConfig config_;
   RobotFrames frames_;
@@ -44,6 +47,7 @@ private:
   DcxSensor dcx_sensor_;
   WheelSpin wheel_spin_;
   bool was_timed_out_ = true;
+  int steps_since_control_ = 0;
 
   ros::Subscriber cmd_sub_;
   ros::Publisher dcx_pub_, truth_pub_, joints_pub_;
