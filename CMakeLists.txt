@@ -13,6 +13,10 @@ find_package(catkin REQUIRED COMPONENTS
   tf2 tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
+find_package(Threads REQUIRED)
+# Debian ships GeographicLib's find module outside CMake's default path.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 add_message_files(FILES DriveCommand.msg DcxState.msg)
 generate_messages(DEPENDENCIES std_msgs)
@@ -22,12 +26,13 @@ catkin_package(
   LIBRARIES romeo_core romeo_ros
   CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
                  visualization_msgs tf2 tf2_ros
-  DEPENDS EIGEN3 OCTOMAP)
+  DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
 set(ROMEO_WARNINGS -Wall -Wextra)
 
 # --- romeo_core: the ROS-free model, noise, casting and protocol code (std, Eigen, OctoMap) ---
 add_library(romeo_core
+  # vehicle model (the seed)
   src/core/ackermann.cpp
   src/core/command_guard.cpp
   src/core/config_check.cpp
@@ -37,9 +42,30 @@ add_library(romeo_core
   src/core/motion_config.cpp
   src/core/odometry_integrator.cpp
   src/core/vehicle_config.cpp
-  src/core/vehicle_model.cpp)
-target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES})
+  src/core/vehicle_model.cpp
+  # sensor error models
+  src/core/allan.cpp
+  src/core/gauss_markov.cpp
+  src/core/geodesy.cpp
+  src/core/gnss_model.cpp
+  src/core/gnss_profile.cpp
+  src/core/gyro_model.cpp
+  src/core/sample_clock.cpp
+  # device protocols
+  src/core/dcx_link.cpp
+  src/core/dcx_protocol.cpp
+  src/core/dsp3000.cpp
+  src/core/nmea_encode.cpp
+  src/core/nmea_fields.cpp
+  src/core/nmea_fix.cpp
+  src/core/nmea_parse.cpp
+  src/core/nmea_splitter.cpp
+  src/core/sick_lms.cpp
+  src/core/sick_lms_commands.cpp
+  src/core/sonar_line.cpp)
+target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
+                                              ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES} ${GeographicLib_LIBRARIES} Threads::Threads)
 target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
 # --- romeo_ros: node handles, parameters, publishers, tf ---

@@ -27,6 +27,7 @@
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
+  <depend>geographiclib</depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
   <depend>roslaunch</depend>
