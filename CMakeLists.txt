@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
   std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros)
+  tf2 tf2_ros urdf)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
@@ -25,7 +25,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES romeo_core romeo_ros
   CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
-                 visualization_msgs tf2 tf2_ros
+                 visualization_msgs tf2 tf2_ros urdf
   DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
 set(ROMEO_WARNINGS -Wall -Wextra)
@@ -73,7 +73,9 @@ add_library(romeo_ros
   src/ros/dead_reckoning.cpp
   src/ros/ground_truth_tf.cpp
   src/ros/motion_simulator.cpp
-  src/ros/params.cpp)
+  src/ros/params.cpp
+  src/ros/truth_state.cpp
+  src/ros/urdf_mount.cpp)
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
 target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})

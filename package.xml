@@ -25,6 +25,7 @@
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>urdf</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>geographiclib</depend>

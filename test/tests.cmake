@@ -59,3 +59,8 @@ foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1)
   list(GET spec 2 tolerance)
   add_rostest(test/ros/hz.test ARGS topic:=${topic} hz:=${hz} hzerror:=${tolerance} DEPENDENCIES romeo_nodelets)
 endforeach()
+
+# --- ROS-layer helpers that need no master ---
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_urdf_mount.cpp)
+target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
+target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")

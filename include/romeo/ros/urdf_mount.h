@@ -1,0 +1,24 @@
+// Sensor mounts from the robot description: the fixed pose of a URDF link in base_link, so simulated
+// sensors sit exactly where robot_state_publisher puts their frames.
+#ifndef ROMEO_ROS_URDF_MOUNT_H
+#define ROMEO_ROS_URDF_MOUNT_H
+
+#include <string>
+
+#include <Eigen/Geometry>
+#include <ros/node_handle.h>
+
+namespace romeo
+{
+
+/// Pose of `link` in `base` (metres, URDF link names without prefix), composing the joint origins
+/// between them with every joint at zero. Throws std::runtime_error naming the link when the XML does
+/// not parse, the link does not exist, or it does not hang below `base`.
+Eigen::Isometry3d mountFromUrdf(const std::string& urdf_xml, const std::string& base, const std::string& link);
+
+/// As mountFromUrdf() on the `robot_description` parameter found by searching upwards from nh.
+Eigen::Isometry3d readMount(const ros::NodeHandle& nh, const std::string& base, const std::string& link);
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_URDF_MOUNT_H

@@ -1,0 +1,54 @@
+// Sensor mounts from the shipped URDF (no master needed).
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "romeo/ros/urdf_mount.h"
+
+namespace
+{
+
+std::string shippedUrdf()
+{
+  std::ifstream in(ROMEO_URDF);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(UrdfMount, SensorsSitWhereTheUrdfPutsThem)
+{
+  const std::string xml = shippedUrdf();
+  const Eigen::Isometry3d laser = romeo::mountFromUrdf(xml, "base_link", "laser_link");
+  EXPECT_NEAR(laser.translation().x(), 2.12, 1e-12);
+  EXPECT_NEAR(laser.translation().z(), 0.55, 1e-12);
+  EXPECT_TRUE(laser.linear().isIdentity(1e-12));
+  const Eigen::Isometry3d sonar2 = romeo::mountFromUrdf(xml, "base_link", "sonar_2_link");
+  EXPECT_NEAR(sonar2.translation().y(), 0.66, 1e-12);
+  const Eigen::Vector3d axis = sonar2.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(axis.y(), 1.0, 1e-12);  // the left sonar looks left
+  // A chain of two joints: steering link then wheel.
+  const Eigen::Isometry3d wheel = romeo::mountFromUrdf(xml, "base_link", "front_left_wheel");
+  EXPECT_NEAR(wheel.translation().x(), 1.65, 1e-12);
+  EXPECT_NEAR(wheel.translation().y(), 0.60, 1e-12);
+}
+
+TEST(UrdfMount, MissingLinksAndBadXmlAreNamed)
+{
+  try
+  {
+    romeo::mountFromUrdf(shippedUrdf(), "base_link", "lidar_link");
+    FAIL();
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("lidar_link"), std::string::npos);
+  }
+  EXPECT_THROW(romeo::mountFromUrdf("<robot", "base_link", "laser_link"), std::runtime_error);
+  EXPECT_THROW(romeo::mountFromUrdf(shippedUrdf(), "gps_link", "laser_link"), std::runtime_error);
+}
+
+}  // namespace
