@@ -1,6 +1,7 @@
 # Sourced by start_sim and run_tests: installs what is missing from Debian 12's own archive (ROS 1 is
 # packaged there: no /opt/ros, no rosdep), then builds romeo in Release in the git-ignored workspace
-# .ws/ inside the checkout. Idempotent: no apt call when everything is installed, incremental build.
+# .ws/ inside the checkout (build tree .ws/build, devel space .ws/devel). Idempotent: no apt call when
+# everything is installed, an incremental build otherwise.
 
 ROMEO_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ROMEO_WS="$ROMEO_ROOT/.ws"
@@ -35,11 +36,14 @@ romeo_install_debs() {
 }
 
 romeo_build() {
-  mkdir -p "$ROMEO_WS/src"
-  [ -L "$ROMEO_WS/src/romeo" ] || ln -s ../.. "$ROMEO_WS/src/romeo"
-  catkin_make -C "$ROMEO_WS" -j"$(nproc)" \
-    -DCMAKE_BUILD_TYPE=Release \
-    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
+  # The package is built on its own (as catkin_make_isolated does), straight from the checkout: no
+  # src/ symlink back into the checkout, so rosrun's and rospack's crawls meet no file-system loop.
+  if [ ! -f "$ROMEO_WS/build/CMakeCache.txt" ]; then
+    cmake -S "$ROMEO_ROOT" -B "$ROMEO_WS/build" \
+      -DCATKIN_DEVEL_PREFIX="$ROMEO_WS/devel" -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON \
+      -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
+  fi
+  cmake --build "$ROMEO_WS/build" -- -j"$(nproc)"
   # setup.bash reads unset variables; it must not run under `set -u`.
   set +u
   # shellcheck disable=SC1091
