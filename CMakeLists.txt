@@ -14,6 +14,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)  # map tools only
+find_package(PNG REQUIRED)       # map tools only
 # Debian ships GeographicLib's find module outside CMake's default path.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
@@ -43,6 +45,19 @@ add_library(romeo_core
   src/core/odometry_integrator.cpp
   src/core/vehicle_config.cpp
   src/core/vehicle_model.cpp
+  # world and casting
+  src/core/cast_scene.cpp
+  src/core/laser_scanner.cpp
+  src/core/occupancy_map.cpp
+  src/core/octree_builder.cpp
+  src/core/ray_caster.cpp
+  src/core/ray_caster_build.cpp
+  src/core/ray_caster_march.cpp
+  src/core/scene.cpp
+  src/core/sonar_ring.cpp
+  src/core/world.cpp
+  src/core/world_cache.cpp
+  src/core/world_voxels.cpp
   # sensor error models
   src/core/allan.cpp
   src/core/gauss_markov.cpp
@@ -72,10 +87,14 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 add_library(romeo_ros
   src/ros/dead_reckoning.cpp
   src/ros/ground_truth_tf.cpp
+  src/ros/laser_simulator.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
+  src/ros/sonar_simulator.cpp
   src/ros/truth_state.cpp
-  src/ros/urdf_mount.cpp)
+  src/ros/urdf_mount.cpp
+  src/ros/world_markers.cpp
+  src/ros/world_params.cpp)
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
 target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})
@@ -84,8 +103,11 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
   src/nodelets/ground_truth_tf_nodelet.cpp
+  src/nodelets/laser_simulator_nodelet.cpp
   src/nodelets/motion_simulator_nodelet.cpp
-  src/nodelets/odometry_nodelet.cpp)
+  src/nodelets/odometry_nodelet.cpp
+  src/nodelets/sonar_simulator_nodelet.cpp
+  src/nodelets/world_markers_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
 target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
 
@@ -94,11 +116,33 @@ add_executable(ham_simulator src/ham_simulator.cpp)
 target_link_libraries(ham_simulator romeo_core)
 target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
 
+# Map tools (`rosrun romeo scene_to_bt|occupancy_to_bt`) and the caster benchmark: YAML and images are
+# read here, never in romeo_core.
+add_library(romeo_map_input STATIC
+  src/tools/image_io.cpp
+  src/tools/occupancy_yaml.cpp
+  src/tools/scene_yaml.cpp
+  src/tools/tree_output.cpp
+  src/tools/yaml_reader.cpp)
+target_include_directories(romeo_map_input PUBLIC src/tools ${PNG_INCLUDE_DIRS})
+target_link_libraries(romeo_map_input PUBLIC romeo_core yaml-cpp ${PNG_LIBRARIES})
+target_compile_options(romeo_map_input PRIVATE ${ROMEO_WARNINGS})
+foreach(tool scene_to_bt occupancy_to_bt)
+  add_executable(${tool} src/tools/${tool}.cpp)
+  target_link_libraries(${tool} romeo_map_input)
+  target_compile_options(${tool} PRIVATE ${ROMEO_WARNINGS})
+endforeach()
+add_executable(caster_benchmark src/tools/caster_benchmark.cpp)
+target_link_libraries(caster_benchmark romeo_core Threads::Threads)
+target_compile_options(caster_benchmark PRIVATE ${ROMEO_WARNINGS})
+target_compile_definitions(caster_benchmark PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
+
 install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ham_simulator scene_to_bt occupancy_to_bt caster_benchmark
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -6,6 +6,15 @@
     <class name="romeo/Odometry" type="romeo::OdometryNodelet" base_class_type="nodelet::Nodelet">
       <description>Dead reckoning from dcx (and gyro): odom and the odom -> base_link transform.</description>
     </class>
+    <class name="romeo/LaserSimulator" type="romeo::LaserSimulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>LaserScan on scan, cast from the laser's true pose against the shared OctoMap world.</description>
+    </class>
+    <class name="romeo/SonarSimulator" type="romeo::SonarSimulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>A ring of ultrasonic Range sensors on sonar/i, cone-cast against the shared world.</description>
+    </class>
+    <class name="romeo/WorldMarkers" type="romeo::WorldMarkersNodelet" base_class_type="nodelet::Nodelet">
+      <description>Simulation only: the world as a latched MarkerArray (CUBE_LISTs coloured by height).</description>
+    </class>
     <class name="romeo/GroundTruthTf" type="romeo::GroundTruthTfNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulation only: map -> odom from ground_truth and odom, so rviz shows the true pose.</description>
     </class>

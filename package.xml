@@ -29,6 +29,8 @@
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>geographiclib</depend>
+  <build_depend>yaml-cpp</build_depend>
+  <build_depend>libpng-dev</build_depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
   <depend>roslaunch</depend>

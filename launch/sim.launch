@@ -9,6 +9,10 @@
   <arg name="seed" default="0"/>                <!-- base seed of every noise stream -->
   <arg name="use_gyro" default="false"/>
   <arg name="truth_tf" default="true"/>
+  <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap world (.bt or .ot) -->
+  <arg name="world_markers" default="true"/>    <!-- latched /world_markers for rviz (simulation only) -->
+  <arg name="laser" default="true"/>
+  <arg name="sonar" default="true"/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -24,6 +28,14 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="use_gyro" value="$(arg use_gyro)"/>
     <arg name="truth_tf" value="$(arg truth_tf)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="laser" value="$(arg laser)"/>
+    <arg name="sonar" value="$(arg sonar)"/>
     <arg name="ns" value="$(arg ns)"/>
   </include>
+
+  <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
+        args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">
+    <param name="world" value="$(arg world)"/>
+  </node>
 </launch>

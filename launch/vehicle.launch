@@ -10,6 +10,9 @@
   <arg name="seed" default="0"/>
   <arg name="use_gyro" default="false"/>
   <arg name="truth_tf" default="true"/>         <!-- simulation-only map -> odom so rviz shows the true pose -->
+  <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap .bt/.ot, shared per manager -->
+  <arg name="laser" default="true"/>
+  <arg name="sonar" default="true"/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <group ns="$(arg ns)">
@@ -27,6 +30,20 @@
     <node pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/odometry.yaml" command="load"/>
       <param name="use_gyro" value="$(arg use_gyro)"/>
+    </node>
+
+    <node if="$(arg laser)" pkg="nodelet" type="nodelet" name="laser" args="load romeo/LaserSimulator $(arg manager)"
+          output="screen">
+      <rosparam file="$(find romeo)/config/laser.yaml" command="load"/>
+      <param name="world" value="$(arg world)"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
+    </node>
+
+    <node if="$(arg sonar)" pkg="nodelet" type="nodelet" name="sonar" args="load romeo/SonarSimulator $(arg manager)"
+          output="screen">
+      <rosparam file="$(find romeo)/config/sonar.yaml" command="load"/>
+      <param name="world" value="$(arg world)"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
     </node>
 
     <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"

@@ -37,6 +37,25 @@ target_compile_definitions(romeo_codec_tests PRIVATE
 # --- every launch file parses ---
 roslaunch_add_file_check(launch)
 
+catkin_add_gtest(romeo_world_tests
+  test/core/test_occupancy.cpp
+  test/core/test_ray_caster.cpp
+  test/core/test_ray_caster_edges.cpp
+  test/core/test_scene.cpp
+  test/core/test_sensors_casting.cpp
+  test/core/test_world.cpp
+  test/core/test_world_sharing.cpp)
+target_link_libraries(romeo_world_tests romeo_core gtest_main Threads::Threads)
+target_compile_options(romeo_world_tests PRIVATE ${ROMEO_WARNINGS})
+target_compile_definitions(romeo_world_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
+
+catkin_add_gtest(romeo_map_tool_tests
+  test/core/test_occupancy_io.cpp
+  test/core/test_scene_yaml.cpp)
+target_link_libraries(romeo_map_tool_tests romeo_map_input gtest_main)
+target_compile_options(romeo_map_tool_tests PRIVATE ${ROMEO_WARNINGS})
+target_compile_definitions(romeo_map_tool_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
+
 # --- the seed's command line, without a master ---
 catkin_add_gtest(romeo_ham_cli_test test/test_ham_cli.cpp)
 target_link_libraries(romeo_ham_cli_test gtest_main)
@@ -44,7 +63,7 @@ target_compile_definitions(romeo_ham_cli_test PRIVATE HAM_SIMULATOR_PATH="$<TARG
 add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
-foreach(t arc watchdog nan_command ham_simulator)
+foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -52,12 +71,16 @@ endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
-foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1)
+foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
+             sonar/0:10:0.5 sonar/1:10:0.5 sonar/2:10:0.5 sonar/3:10:0.5
+             sonar/4:10:0.5 sonar/5:10:0.5 sonar/6:10:0.5 sonar/7:10:0.5)
   string(REPLACE ":" ";" spec ${spec})
   list(GET spec 0 topic)
   list(GET spec 1 hz)
   list(GET spec 2 tolerance)
-  add_rostest(test/ros/hz.test ARGS topic:=${topic} hz:=${hz} hzerror:=${tolerance} DEPENDENCIES romeo_nodelets)
+  string(REPLACE "/" "_" name ${topic})
+  add_rostest(test/ros/hz.test ARGS topic:=${topic} name:=${name} hz:=${hz} hzerror:=${tolerance}
+              DEPENDENCIES romeo_nodelets)
 endforeach()
 
 # --- ROS-layer helpers that need no master ---

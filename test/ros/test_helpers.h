@@ -3,11 +3,13 @@
 #define ROMEO_TEST_ROS_TEST_HELPERS_H
 
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <vector>
 
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 
 namespace romeo_test
@@ -27,6 +29,20 @@ bool waitFor(Pred pred, double timeout_s)
 inline void spinFor(double seconds)
 {
   waitFor([] { return false; }, seconds);
+}
+
+/// Number of publishers the master lists for a topic (0 if the master cannot be asked).
+inline std::size_t masterPublisherCount(const std::string& topic)
+{
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", request, response, payload, false))
+    return 0;
+  XmlRpc::XmlRpcValue& pubs = payload[0];
+  for (int i = 0; i < pubs.size(); ++i)
+    if (static_cast<std::string>(pubs[i][0]) == topic)
+      return static_cast<std::size_t>(pubs[i][1].size());
+  return 0;
 }
 
 /// REP-103 yaw (rad) of an Odometry pose.
@@ -49,6 +65,8 @@ public:
   bool empty() const { return msgs_.empty(); }
   const Msg& last() const { return *msgs_.back(); }
   void clear() { msgs_.clear(); }
+  /// Publishers this recorder is connected to.
+  std::uint32_t publishers() const { return sub_.getNumPublishers(); }
 
 private:
   ros::Subscriber sub_;

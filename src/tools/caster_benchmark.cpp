@@ -1,0 +1,327 @@
+// caster_benchmark [world.bt|.ot] [--poses N] [--threads N] [--seed S] [--verbose]
+// Casts the same rays with octomap::OcTree::castRay and with romeo::RayCaster, in one run, and prints
+// rays/s for each, their ratio, the agreement (same hit voxel, range error), load and grid build
+// time and memory. Workloads: 361-beam planar scans, a 16 x 1800 multi-layer sweep, sonar cones;
+// one thread and all cores. A measurement tool, not a test: it never fails on speed.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "romeo/core/random.h"
+#include "romeo/core/ray_caster.h"
+#include "romeo/core/world.h"
+
+#ifndef ROMEO_DEFAULT_WORLD
+#define ROMEO_DEFAULT_WORLD "maps/campus.bt"
+#endif
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// A ray in both representations. castRay takes floats and normalises the direction itself; we get
+// exactly the float-normalised direction it will use, so both trace the same line.
+struct Ray
+{
+  octomap::point3d origin_f, dir_f;
+  Eigen::Vector3d origin, dir;
+};
+
+// GCC 12.2 at -O2 can fold a double -> float -> double round trip into the original double (an SLP
+// vectoriser bug seen in exactly this function); a volatile float pins the rounded value.
+float toFloat(double x)
+{
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+
+Ray makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d)
+{
+  Ray r;
+  const float ox = toFloat(o.x()), oy = toFloat(o.y()), oz = toFloat(o.z());
+  r.origin_f = octomap::point3d(ox, oy, oz);
+  r.dir_f = octomap::point3d(toFloat(d.x()), toFloat(d.y()), toFloat(d.z()));
+  const octomap::point3d used = r.dir_f.normalized();
+  r.origin = Eigen::Vector3d(ox, oy, oz);
+  r.dir = Eigen::Vector3d(used.x(), used.y(), used.z());
+  return r;
+}
+
+struct Workload
+{
+  std::string name;
+  std::vector<Ray> rays;
+  double max_range;
+};
+
+struct Pose
+{
+  Eigen::Vector2d xy;
+  double yaw;
+};
+
+std::vector<Pose> freePoses(const romeo::RayCaster& caster, romeo::Rng& rng, int count, double z)
+{
+  const Eigen::Vector3d lo = caster.gridMin(), hi = caster.gridMax();
+  std::vector<Pose> poses;
+  while (static_cast<int>(poses.size()) < count)
+  {
+    const Eigen::Vector2d xy(lo.x() + 1 + (hi.x() - lo.x() - 2) * romeo::uniform01(rng),
+                             lo.y() + 1 + (hi.y() - lo.y() - 2) * romeo::uniform01(rng));
+    const double yaw = 2 * M_PI * romeo::uniform01(rng);
+    if (!caster.isOccupied(Eigen::Vector3d(xy.x(), xy.y(), z)))
+      poses.push_back(Pose{ xy, yaw });
+  }
+  return poses;
+}
+
+// Range to where the ray enters the axis-aligned voxel at `center` (slab test).
+double entryRange(const Ray& r, const Eigen::Vector3d& center, double res)
+{
+  double t0 = 0.0;
+  for (int a = 0; a < 3; ++a)
+    if (r.dir[a] != 0.0)
+    {
+      const double ta = (center[a] - 0.5 * res - r.origin[a]) / r.dir[a];
+      const double tb = (center[a] + 0.5 * res - r.origin[a]) / r.dir[a];
+      t0 = std::max(t0, std::min(ta, tb));
+    }
+  return t0;
+}
+
+// Runs f(begin, end, thread) over [0, n) on `threads` threads; chunks of 512 rays are dealt out
+// round-robin so that cheap and expensive poses spread evenly. Returns wall seconds.
+double parallel(std::size_t n, unsigned threads, const std::function<void(std::size_t, std::size_t, unsigned)>& f)
+{
+  constexpr std::size_t kChunk = 512;
+  auto work = [&](unsigned k) {
+    for (std::size_t b = k * kChunk; b < n; b += threads * kChunk)
+      f(b, std::min(n, b + kChunk), k);
+  };
+  const auto t0 = Clock::now();
+  if (threads == 1)
+    work(0);
+  else
+  {
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < threads; ++k)
+      pool.emplace_back(work, k);
+    for (auto& t : pool)
+      t.join();
+  }
+  return seconds(t0, Clock::now());
+}
+
+void run(const Workload& w, const octomap::OcTree& tree, const romeo::RayCaster& caster, unsigned cores, bool verbose)
+{
+  const std::size_t n = w.rays.size();
+  const double res = tree.getResolution();
+  const double diag = std::sqrt(3.0) * res;
+  std::vector<char> ref_hit(n);
+  std::vector<octomap::OcTreeKey> ref_key(n);
+  std::vector<double> ref_range(n);
+  std::vector<romeo::RayHit> ours(n);
+  std::vector<double> sink(cores, 0.0);
+
+  // Reference: castRay with max range + one diagonal (it tests voxel centres against the range,
+  // we test entry points), then the same entry-range cut as ours.
+  auto reference = [&](std::size_t b, std::size_t e, unsigned) {
+    for (std::size_t i = b; i < e; ++i)
+    {
+      octomap::point3d end;
+      const Ray& r = w.rays[i];
+      const bool hit = tree.castRay(r.origin_f, r.dir_f, end, true, w.max_range + diag);
+      ref_key[i] = tree.coordToKey(end);
+      // The centre from the key in double (the float end point would add ~1e-6 m of noise).
+      const Eigen::Vector3d c(tree.keyToCoord(ref_key[i][0]), tree.keyToCoord(ref_key[i][1]),
+                              tree.keyToCoord(ref_key[i][2]));
+      ref_range[i] = hit ? entryRange(r, c, res) : INFINITY;
+      ref_hit[i] = hit && ref_range[i] <= w.max_range;
+    }
+  };
+  auto ranges = [&](std::size_t b, std::size_t e, unsigned k) {
+    double s = 0.0;
+    for (std::size_t i = b; i < e; ++i)
+      s += caster.castRange(w.rays[i].origin, w.rays[i].dir, w.max_range) < 1e30;
+    sink[k] += s;
+  };
+
+  // Best of several runs: the figures describe the code, not whatever else the machine is doing.
+  // A first untimed pass warms caches and page tables for both casters.
+  parallel(n / 10, 1, reference);
+  double t_ref1 = 1e30, t_ref_all = 1e30;
+  for (int k = 0; k < 2; ++k)
+  {
+    t_ref1 = std::min(t_ref1, parallel(n, 1, reference));
+    t_ref_all = std::min(t_ref_all, parallel(n, cores, reference));
+  }
+  // Ours is 10-50x faster: more runs, each still long enough to time.
+  const int reps = std::max(5, static_cast<int>(1.0 / std::max(1e-9, t_ref1 / 20.0)));
+  double t_our1 = 1e30, t_our_all = 1e30;
+  for (int k = 0; k < reps; ++k)
+  {
+    t_our1 = std::min(t_our1, parallel(n, 1, ranges));
+    t_our_all = std::min(t_our_all, parallel(n, cores, ranges));
+  }
+
+  std::size_t same = 0, hits = 0;
+  double max_err = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    ours[i] = caster.cast(w.rays[i].origin, w.rays[i].dir, w.max_range);
+    const bool agree = ours[i].hit == static_cast<bool>(ref_hit[i]) && (!ours[i].hit || ours[i].key == ref_key[i]);
+    same += agree;
+    if (!agree && verbose && (i + 1) - same <= 5)
+    {
+      const Ray& r = w.rays[i];
+      std::printf("  differs: origin (%a, %a, %a) dir (%a, %a, %a): castRay %s key (%d %d %d) %.6f m,"
+                  " ours %s key (%d %d %d) %.6f m\n",
+                  r.origin.x(), r.origin.y(), r.origin.z(), r.dir_f.x(), r.dir_f.y(), r.dir_f.z(), ref_hit[i] ? "hit" : "miss",
+                  ref_key[i][0], ref_key[i][1], ref_key[i][2], ref_range[i], ours[i].hit ? "hit" : "miss",
+                  ours[i].key[0], ours[i].key[1], ours[i].key[2], ours[i].range);
+    }
+    hits += ref_hit[i];
+    if (ours[i].hit && ref_hit[i])
+      max_err = std::max(max_err, std::abs(ours[i].range - ref_range[i]));
+  }
+
+  const double ref1 = n / t_ref1, ref_all = n / t_ref_all, our1 = n / t_our1, our_all = n / t_our_all;
+  std::printf("\n%s: %zu rays, max range %.1f m, %.1f%% hit\n", w.name.c_str(), n, w.max_range, 100.0 * hits / n);
+  std::printf("  %-22s %12s %14s   (best of %d / %d runs)\n", "", "1 thread", (std::to_string(cores) + " threads").c_str(),
+              2, reps);
+  std::printf("  %-22s %9.3f M/s %11.3f M/s\n", "octomap castRay", ref1 / 1e6, ref_all / 1e6);
+  std::printf("  %-22s %9.3f M/s %11.3f M/s   (%.2f M/s per core)\n", "romeo RayCaster", our1 / 1e6, our_all / 1e6,
+              our_all / cores / 1e6);
+  std::printf("  %-22s %9.1f x  %11.1f x\n", "speed-up", our1 / ref1, our_all / ref_all);
+  std::printf("  agreement: same voxel (or both no hit) on %.4f%% of rays (%zu differ); max range error %.3g m\n",
+              100.0 * same / n, n - same, max_err);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string path = ROMEO_DEFAULT_WORLD;
+  int poses = 300;
+  unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  unsigned long long seed = 42;
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if ((a == "--poses" || a == "--threads" || a == "--seed") && i + 1 < argc)
+    {
+      const long long v = std::atoll(argv[++i]);
+      if (v <= 0)
+      {
+        std::cerr << "caster_benchmark: " << a << " must be a positive integer\n";
+        return 2;
+      }
+      if (a == "--poses")
+        poses = static_cast<int>(v);
+      else if (a == "--threads")
+        threads = static_cast<unsigned>(v);
+      else
+        seed = static_cast<unsigned long long>(v);
+    }
+    else if (a == "--verbose")
+      verbose = true;
+    else if (a.rfind("-", 0) == 0)
+    {
+      std::cerr << "usage: caster_benchmark [world.bt|.ot] [--poses N] [--threads N] [--seed S] [--verbose]\n";
+      return 2;
+    }
+    else
+      path = a;
+  }
+
+  try
+  {
+    const auto t0 = Clock::now();
+    const std::shared_ptr<const octomap::OcTree> tree = romeo::loadOcTree(path);
+    const auto t1 = Clock::now();
+    const romeo::RayCaster caster(*tree);
+    const auto t2 = Clock::now();
+    const Eigen::Vector3d lo = caster.gridMin(), hi = caster.gridMax();
+    const Eigen::Vector3i sz = caster.gridSize();
+    std::printf("world %s: %zu OcTree nodes, resolution %.3f m, octomap memory %.1f MiB\n", path.c_str(),
+                tree->size(), tree->getResolution(), tree->memoryUsage() / 1048576.0);
+    std::printf("load %.3f s; grid build %.3f s; grid %d x %d x %d voxels over [%.1f, %.1f, %.1f] .. [%.1f, %.1f, %.1f] m,"
+                " %.2f MiB (%zu occupied voxels)\n",
+                seconds(t0, t1), seconds(t1, t2), sz.x(), sz.y(), sz.z(), lo.x(), lo.y(), lo.z(), hi.x(), hi.y(),
+                hi.z(), caster.memoryBytes() / 1048576.0, caster.occupiedVoxelCount());
+    std::printf("threads: %u (hardware_concurrency %u), seed %llu\n", threads, std::thread::hardware_concurrency(),
+                seed);
+
+    romeo::Rng rng(seed);
+    std::vector<Workload> loads;
+
+    // 361-beam planar scans (SICK LMS 200: 180 deg at 0.5 deg) at 0.5 m, 30 m range.
+    Workload planar{ "planar scans (361 beams, 180 deg, z = 0.5 m)", {}, 30.0 };
+    for (const Pose& p : freePoses(caster, rng, poses, 0.5))
+      for (int b = 0; b < 361; ++b)
+      {
+        const double a = p.yaw + (b - 180) * 0.5 * M_PI / 180.0;
+        planar.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), Eigen::Vector3d(std::cos(a), std::sin(a), 0)));
+      }
+    loads.push_back(planar);
+
+    // 16 x 1800 multi-layer sweep (+-15 deg elevation, 0.2 deg azimuth) at 1.5 m, 100 m range.
+    Workload sweep{ "multi-layer sweep (16 x 1800, +-15 deg, z = 1.5 m)", {}, 100.0 };
+    for (const Pose& p : freePoses(caster, rng, std::max(2, poses / 75), 1.5))
+      for (int l = 0; l < 16; ++l)
+      {
+        const double el = (-15.0 + 2.0 * l) * M_PI / 180.0;
+        for (int b = 0; b < 1800; ++b)
+        {
+          const double az = p.yaw + b * 0.2 * M_PI / 180.0;
+          sweep.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 1.5),
+                                       Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                                       std::sin(el))));
+        }
+      }
+    loads.push_back(sweep);
+
+    // Sonar ring: 8 sonars at 45 deg steps, 30 rays uniform in a 25 deg cone, 6 m range.
+    Workload sonar{ "sonar cones (8 x 30 rays, 25 deg, z = 0.5 m)", {}, 6.0 };
+    const double half_cone = 12.5 * M_PI / 180.0;
+    for (const Pose& p : freePoses(caster, rng, poses, 0.5))
+      for (int s = 0; s < 8; ++s)
+      {
+        const double heading = p.yaw + s * M_PI / 4.0;
+        for (int k = 0; k < 30; ++k)
+        {
+          // Uniform over the cone's solid angle.
+          const double cos_t = 1.0 - romeo::uniform01(rng) * (1.0 - std::cos(half_cone));
+          const double sin_t = std::sqrt(1.0 - cos_t * cos_t), phi = 2 * M_PI * romeo::uniform01(rng);
+          const Eigen::Vector3d local(cos_t, sin_t * std::cos(phi), sin_t * std::sin(phi));
+          const Eigen::Vector3d d(std::cos(heading) * local.x() - std::sin(heading) * local.y(),
+                                  std::sin(heading) * local.x() + std::cos(heading) * local.y(), local.z());
+          sonar.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), d));
+        }
+      }
+    loads.push_back(sonar);
+
+    for (const Workload& w : loads)
+      run(w, *tree, caster, threads, verbose);
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "caster_benchmark: error: " << e.what() << "\n";
+    return 1;
+  }
+}

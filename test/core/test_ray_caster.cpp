@@ -1,0 +1,271 @@
+// The acceptance check: in the default world, the caster hits the same voxel as
+// octomap::OcTree::castRay on >= 99.9 % of >= 100 000 random rays, with the range within one voxel
+// diagonal. The world file comes from the compile definition ROMEO_DEFAULT_WORLD (maps/campus.bt).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <octomap/OcTree.h>
+
+#include "romeo/core/random.h"
+#include "romeo/core/ray_caster.h"
+#include "romeo/core/world.h"
+
+#ifndef ROMEO_DEFAULT_WORLD
+#error "ROMEO_DEFAULT_WORLD must name the default world file (maps/campus.bt)"
+#endif
+
+namespace romeo
+{
+namespace
+{
+// castRay takes floats: both casters get the same float-representable origin and exactly the
+// float-normalised direction castRay traces. The volatile store stops GCC 12.2 -O2 from folding
+// the double -> float -> double round trip away (a vectoriser bug that bites in this pattern).
+float toFloat(double x)
+{
+  volatile float f = static_cast<float>(x);
+  return f;
+}
+
+struct Ray
+{
+  octomap::point3d origin_f, dir_f;
+  Eigen::Vector3d origin, dir;
+};
+
+Ray makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d)
+{
+  Ray r;
+  const float ox = toFloat(o.x()), oy = toFloat(o.y()), oz = toFloat(o.z());
+  r.origin_f = octomap::point3d(ox, oy, oz);
+  r.dir_f = octomap::point3d(toFloat(d.x()), toFloat(d.y()), toFloat(d.z()));
+  const octomap::point3d used = r.dir_f.normalized();
+  r.origin = Eigen::Vector3d(ox, oy, oz);
+  r.dir = Eigen::Vector3d(used.x(), used.y(), used.z());
+  return r;
+}
+
+Eigen::Vector3d randomUnit(Rng& rng)
+{
+  Eigen::Vector3d v;
+  do
+    v = Eigen::Vector3d(standardNormal(rng), standardNormal(rng), standardNormal(rng));
+  while (v.norm() < 1e-3);
+  return v.normalized();
+}
+
+class CampusAgreementTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    tree_ = loadOcTree(ROMEO_DEFAULT_WORLD);
+    caster_ = std::make_unique<RayCaster>(*tree_);
+    tree_->getMetricMin(lo_.x(), lo_.y(), lo_.z());
+    tree_->getMetricMax(hi_.x(), hi_.y(), hi_.z());
+  }
+
+  bool freeAt(const Eigen::Vector3d& p) const
+  {
+    const octomap::OcTreeNode* n = tree_->search(p.x(), p.y(), p.z());
+    return !caster_->isOccupied(p) && !(n && tree_->isNodeOccupied(n));
+  }
+
+  Eigen::Vector3d randomFreePoint(Rng& rng, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const
+  {
+    for (;;)
+    {
+      const Eigen::Vector3d p(lo.x() + (hi.x() - lo.x()) * uniform01(rng), lo.y() + (hi.y() - lo.y()) * uniform01(rng),
+                              lo.z() + (hi.z() - lo.z()) * uniform01(rng));
+      if (freeAt(p))
+        return p;
+    }
+  }
+
+  // Range to where the ray enters the voxel with this key (slab test), in double.
+  double entryRange(const Ray& r, const octomap::OcTreeKey& key) const
+  {
+    const double res = tree_->getResolution();
+    double t0 = 0.0;
+    for (int a = 0; a < 3; ++a)
+      if (r.dir[a] != 0.0)
+      {
+        const double c = tree_->keyToCoord(key[a]);
+        t0 = std::max(t0, std::min((c - 0.5 * res - r.origin[a]) / r.dir[a], (c + 0.5 * res - r.origin[a]) / r.dir[a]));
+      }
+    return t0;
+  }
+
+  // Casts every ray both ways and checks voxel and range agreement.
+  void expectAgreement(const std::vector<Ray>& rays, double max_range, double min_fraction) const
+  {
+    const double diag = std::sqrt(3.0) * tree_->getResolution();
+    std::size_t same = 0, hits = 0, shown = 0;
+    double worst_entry = 0.0, worst_end = 0.0;
+    for (const Ray& r : rays)
+    {
+      // castRay tests voxel centres against maxRange; we test entry points. Give it one diagonal
+      // more and apply the same entry-range cut to its answer.
+      octomap::point3d end;
+      const bool ref_raw = tree_->castRay(r.origin_f, r.dir_f, end, true, max_range + diag);
+      const octomap::OcTreeKey ref_key = tree_->coordToKey(end);
+      const double ref_entry = ref_raw ? entryRange(r, ref_key) : INFINITY;
+      const bool ref_hit = ref_raw && ref_entry <= max_range;
+      const RayHit ours = caster_->cast(r.origin, r.dir, max_range);
+      const bool agree = ours.hit == ref_hit && (!ours.hit || ours.key == ref_key);
+      same += agree;
+      hits += ref_hit;
+      if (!agree && ++shown <= 3)
+        std::printf("  differs: origin (%.9g, %.9g, %.9g) dir (%.9g, %.9g, %.9g): castRay %s (%d %d %d), ours %s (%d %d %d)\n",
+                    r.origin.x(), r.origin.y(), r.origin.z(), r.dir.x(), r.dir.y(), r.dir.z(), ref_hit ? "hit" : "miss",
+                    ref_key[0], ref_key[1], ref_key[2], ours.hit ? "hit" : "miss", ours.key[0], ours.key[1], ours.key[2]);
+      if (agree && ours.hit)
+      {
+        worst_entry = std::max(worst_entry, std::abs(ours.range - ref_entry));
+        const Eigen::Vector3d centre(end.x(), end.y(), end.z());
+        worst_end = std::max(worst_end, std::abs(ours.range - (centre - r.origin).norm()));
+        EXPECT_DOUBLE_EQ(caster_->castRange(r.origin, r.dir, max_range), ours.range);
+      }
+    }
+    const double fraction = static_cast<double>(same) / rays.size();
+    RecordProperty("same_voxel_fraction", std::to_string(fraction));
+    std::printf("  %zu rays, %zu castRay hits: same voxel on %.5f%%; max |range - entry of castRay's voxel| %.3g m, "
+                "max |range - distance to castRay's end point| %.3g m\n",
+                rays.size(), hits, 100.0 * fraction, worst_entry, worst_end);
+    EXPECT_GE(fraction, min_fraction);
+    EXPECT_GT(hits, rays.size() / 10) << "too few hits for a meaningful comparison";
+    EXPECT_LE(worst_entry, diag);
+    EXPECT_LE(worst_end, diag);
+  }
+
+  std::shared_ptr<const octomap::OcTree> tree_;
+  std::unique_ptr<RayCaster> caster_;
+  Eigen::Vector3d lo_, hi_;
+};
+
+TEST_F(CampusAgreementTest, RandomRaysHitTheSameVoxelAsCastRay)
+{
+  Rng rng(20240601);
+  std::vector<Ray> rays;
+  rays.reserve(100000);
+  while (rays.size() < 100000)
+  {
+    const Eigen::Vector3d o = randomFreePoint(rng, lo_, hi_);
+    for (int k = 0; k < 10; ++k)
+      rays.push_back(makeRay(o, randomUnit(rng)));
+  }
+  expectAgreement(rays, 30.0, 0.999);
+}
+
+TEST_F(CampusAgreementTest, PlanarScansHitTheSameVoxelAsCastRay)
+{
+  Rng rng(7);
+  std::vector<Ray> rays;
+  const Eigen::Vector3d lo(lo_.x(), lo_.y(), 0.3), hi(hi_.x(), hi_.y(), 0.6);
+  for (int pose = 0; pose < 100; ++pose)
+  {
+    const Eigen::Vector3d o = randomFreePoint(rng, lo, hi);
+    const double yaw = 2.0 * M_PI * uniform01(rng);
+    for (int b = 0; b < 361; ++b)
+    {
+      const double a = yaw + (b - 180) * 0.5 * M_PI / 180.0;
+      rays.push_back(makeRay(o, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
+    }
+  }
+  expectAgreement(rays, 30.0, 0.999);
+}
+
+TEST_F(CampusAgreementTest, LongRaysAndRaysFromOutsideTheMap)
+{
+  Rng rng(99);
+  std::vector<Ray> rays;
+  const Eigen::Vector3d margin(15.0, 15.0, 5.0);
+  while (rays.size() < 20000)
+  {
+    // Origins in a box around the map; about half lie outside it. Aim near the map's middle.
+    const Eigen::Vector3d o = randomFreePoint(rng, lo_ - margin, hi_ + margin);
+    const Eigen::Vector3d target(20.0 * standardNormal(rng), 20.0 * standardNormal(rng), 3.0 * uniform01(rng));
+    if ((target - o).norm() > 1.0)
+      rays.push_back(makeRay(o, (target - o).normalized()));
+  }
+  expectAgreement(rays, 100.0, 0.999);
+}
+
+TEST_F(CampusAgreementTest, AxisAlignedRays)
+{
+  Rng rng(5);
+  std::vector<Ray> rays;
+  const std::vector<Eigen::Vector3d> dirs = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 },
+                                              { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  while (rays.size() < 6000)
+  {
+    Eigen::Vector3d o = randomFreePoint(rng, lo_, Eigen::Vector3d(hi_.x(), hi_.y(), 3.0));
+    if (rays.size() % 12 == 0)  // every other origin on a voxel centre
+      o = (o / 0.1).array().floor().matrix() * 0.1 + Eigen::Vector3d::Constant(0.05);
+    if (freeAt(o))
+      for (const Eigen::Vector3d& d : dirs)
+        rays.push_back(makeRay(o, d));
+  }
+  expectAgreement(rays, 30.0, 1.0);
+}
+
+// Diagonals from voxel centres pass exactly through voxel edges and corners. At 0.1 m (not a
+// binary fraction) castRay's competing tMax values then differ only by rounding noise (~1e-15 m),
+// which decides its choice; any caster that does not replay castRay's exact float sums breaks
+// some of these ties the other way (either neighbour is a correct answer). The tie convention
+// itself is checked on a binary-exact grid in test_ray_caster_edges.cpp.
+TEST_F(CampusAgreementTest, DiagonalRaysThroughVoxelCorners)
+{
+  Rng rng(6);
+  std::vector<Ray> rays;
+  const std::vector<Eigen::Vector3d> dirs = { { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 1 }, { 1, 1, -1 }, { 0, 1, -1 },
+                                              { -1, -1, -1 } };
+  while (rays.size() < 6000)
+  {
+    Eigen::Vector3d o = randomFreePoint(rng, lo_, Eigen::Vector3d(hi_.x(), hi_.y(), 3.0));
+    o = (o / 0.1).array().floor().matrix() * 0.1 + Eigen::Vector3d::Constant(0.05);
+    if (freeAt(o))
+      for (const Eigen::Vector3d& d : dirs)
+        rays.push_back(makeRay(o, d.normalized()));
+  }
+  expectAgreement(rays, 30.0, 0.95);
+}
+
+// Landmarks of the default world that other tests (laser, sonar) rely on; see maps/campus.yaml.
+TEST_F(CampusAgreementTest, DefaultWorldLandmarks)
+{
+  // The library's facade: near face at y = 20.0 m for x in [-10, 10], at least 3 m high.
+  for (const Eigen::Vector3d& o : { Eigen::Vector3d(0.0, 0.0, 0.5), Eigen::Vector3d(-9.5, 5.0, 0.45),
+                                    Eigen::Vector3d(9.5, 18.0, 0.6), Eigen::Vector3d(0.0, 1.2, 2.9),
+                                    Eigen::Vector3d(0.0, 0.0, 0.3) })
+  {
+    const RayHit h = caster_->cast(o, Eigen::Vector3d::UnitY(), 30.0);
+    ASSERT_TRUE(h.hit) << o.transpose();
+    EXPECT_NEAR(h.range, 20.0 - o.y(), 1e-9) << o.transpose();
+  }
+  // Ground top at z = 0.
+  const RayHit down = caster_->cast(Eigen::Vector3d(0.0, 0.0, 0.5), -Eigen::Vector3d::UnitZ(), 10.0);
+  ASSERT_TRUE(down.hit);
+  EXPECT_NEAR(down.range, 0.5, 1e-9);
+  // The start area and the way to the facade are clear above the ground.
+  std::size_t blocked = 0;
+  for (double x = -3.45; x < 3.5; x += 0.1)
+    for (double y = -6.95; y < 20.0; y += 0.1)
+      for (double z = 0.05; z < 6.0; z += 0.1)
+        blocked += caster_->isOccupied(Eigen::Vector3d(x, y, z));
+  EXPECT_EQ(blocked, 0u);
+  // The footbridge: a car (2 m) passes under it, a 5 m truck does not.
+  EXPECT_FALSE(caster_->cast(Eigen::Vector3d(0.0, -25.0, 1.0), -Eigen::Vector3d::UnitY(), 10.0).hit);
+  const RayHit bridge = caster_->cast(Eigen::Vector3d(0.0, -25.0, 4.8), -Eigen::Vector3d::UnitY(), 10.0);
+  ASSERT_TRUE(bridge.hit);
+  EXPECT_NEAR(bridge.range, 2.0, 1e-9);
+  const RayHit underside = caster_->cast(Eigen::Vector3d(0.0, -28.5, 1.0), Eigen::Vector3d::UnitZ(), 10.0);
+  ASSERT_TRUE(underside.hit);
+  EXPECT_NEAR(underside.range, 3.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace romeo
