@@ -71,9 +71,14 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
   src/ros/dead_reckoning.cpp
+  src/ros/gps_publisher.cpp
+  src/ros/gps_simulator.cpp
   src/ros/ground_truth_tf.cpp
+  src/ros/gyro_publisher.cpp
+  src/ros/gyro_simulator.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
+  src/ros/sensor_seed.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp)
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -83,7 +88,9 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
+  src/nodelets/gps_simulator_nodelet.cpp
   src/nodelets/ground_truth_tf_nodelet.cpp
+  src/nodelets/gyro_simulator_nodelet.cpp
   src/nodelets/motion_simulator_nodelet.cpp
   src/nodelets/odometry_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)

@@ -25,6 +25,16 @@ void requireFrameName(const std::string& param, const std::string& frame)
     throw ConfigError(param, "tf2 frame ids must not start with '/' (got '" + frame + "')");
 }
 
+// tf2 wants "romeo3/base_link": no leading or trailing '/' around the prefix.
+std::string trimmedPrefix(std::string p)
+{
+  while (!p.empty() && p.front() == '/')
+    p.erase(0, 1);
+  while (!p.empty() && p.back() == '/')
+    p.pop_back();
+  return p;
+}
+
 }  // namespace
 
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value)
@@ -58,12 +68,13 @@ void readSeed(const ros::NodeHandle& nh, const std::string& name, std::uint64_t&
 
 std::string prefixedFrame(const std::string& prefix, const std::string& name)
 {
-  std::string p = prefix;
-  while (!p.empty() && p.front() == '/')
-    p.erase(0, 1);
-  while (!p.empty() && p.back() == '/')
-    p.pop_back();
+  const std::string p = trimmedPrefix(prefix);
   return p.empty() ? name : p + "/" + name;
+}
+
+std::string RobotFrames::frame(const std::string& link) const
+{
+  return prefixedFrame(prefix, link);
 }
 
 RobotFrames RobotFrames::read(const ros::NodeHandle& private_nh)
@@ -79,6 +90,7 @@ RobotFrames RobotFrames::read(const ros::NodeHandle& private_nh)
   readParam(private_nh, "world_frame", frames.world);
   readParam(private_nh, "odom_frame", odom);
   readParam(private_nh, "base_frame", base);
+  frames.prefix = trimmedPrefix(prefix);
   frames.odom = prefixedFrame(prefix, odom);
   frames.base = prefixedFrame(prefix, base);
   requireFrameName("world_frame", frames.world);

@@ -27,6 +27,10 @@ struct RobotFrames
   std::string world = "map";  ///< shared world frame (ENU), no prefix
   std::string odom;           ///< e.g. romeo3/odom
   std::string base;           ///< e.g. romeo3/base_link
+  std::string prefix;         ///< e.g. romeo3 (empty: no prefix)
+
+  /// The robot's frame for a URDF link, e.g. frame("gps_link") = "romeo3/gps_link".
+  std::string frame(const std::string& link) const;
 
   /// Reads frame_prefix, world_frame, odom_frame, base_frame; throws ConfigError on bad names.
   static RobotFrames read(const ros::NodeHandle& private_nh);

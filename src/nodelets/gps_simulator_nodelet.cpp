@@ -1,0 +1,30 @@
+// romeo/GpsSimulator: the simulated GNSS receiver (see gps_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/gps_simulator.h"
+#include "romeo/ros/urdf_mount.h"
+
+namespace romeo
+{
+
+class GpsSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const GpsSimulatorConfig config = readGpsSimulatorConfig(getPrivateNodeHandle());
+      return std::make_unique<GpsSimulator>(getNodeHandle(), config,
+                                            readMount(getNodeHandle(), "base_link", config.link),
+                                            RobotFrames::read(getPrivateNodeHandle()), getName());
+    });
+  }
+  std::unique_ptr<GpsSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::GpsSimulatorNodelet, nodelet::Nodelet)
