@@ -7,7 +7,9 @@
   <arg name="y" default="0.0"/>                 <!-- m -->
   <arg name="orientation_deg" default="0.0"/>   <!-- degrees from +Y, CCW (seed); REP-103 yaw = this + 90 -->
   <arg name="seed" default="0"/>                <!-- base seed of every noise stream -->
-  <arg name="use_gyro" default="false"/>
+  <arg name="gps" default="true"/>              <!-- simulated GPS: gps/fix, gps/vel -->
+  <arg name="gyro" default="true"/>             <!-- simulated gyro: gyro -->
+  <arg name="use_gyro" default="true"/>         <!-- odometry heading from the gyro -->
   <arg name="truth_tf" default="true"/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
@@ -22,6 +24,8 @@
     <arg name="y" value="$(arg y)"/>
     <arg name="orientation_deg" value="$(arg orientation_deg)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="gps" value="$(arg gps)"/>
+    <arg name="gyro" value="$(arg gyro)"/>
     <arg name="use_gyro" value="$(arg use_gyro)"/>
     <arg name="truth_tf" value="$(arg truth_tf)"/>
     <arg name="ns" value="$(arg ns)"/>

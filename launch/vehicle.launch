@@ -7,8 +7,10 @@
   <arg name="x" default="0.0"/>                 <!-- m, world frame `map` -->
   <arg name="y" default="0.0"/>                 <!-- m -->
   <arg name="orientation_deg" default="0.0"/>   <!-- degrees from +Y, CCW (seed); REP-103 yaw = this + 90 -->
-  <arg name="seed" default="0"/>
-  <arg name="use_gyro" default="false"/>
+  <arg name="seed" default="0"/>                <!-- base seed; every sensor of every robot derives its own stream -->
+  <arg name="gps" default="true"/>              <!-- load romeo/GpsSimulator: gps/fix, gps/vel -->
+  <arg name="gyro" default="true"/>             <!-- load romeo/GyroSimulator: gyro -->
+  <arg name="use_gyro" default="true"/>         <!-- odometry heading from the gyro topic -->
   <arg name="truth_tf" default="true"/>         <!-- simulation-only map -> odom so rviz shows the true pose -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
@@ -27,6 +29,18 @@
     <node pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/odometry.yaml" command="load"/>
       <param name="use_gyro" value="$(arg use_gyro)"/>
+    </node>
+
+    <node if="$(arg gps)" pkg="nodelet" type="nodelet" name="gps_simulator" args="load romeo/GpsSimulator $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/gps.yaml" command="load"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
+
+    <node if="$(arg gyro)" pkg="nodelet" type="nodelet" name="gyro_simulator" args="load romeo/GyroSimulator $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/gyro.yaml" command="load"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
     </node>
 
     <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
