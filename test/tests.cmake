@@ -44,7 +44,7 @@ target_compile_definitions(romeo_ham_cli_test PRIVATE HAM_SIMULATOR_PATH="$<TARG
 add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
-foreach(t arc watchdog nan_command ham_simulator)
+foreach(t arc watchdog nan_command ham_simulator sensor_config sensors_noise_off gnss_gyro_drive sensor_restart)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -52,15 +52,17 @@ endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
-foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1)
+foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5)
   string(REPLACE ":" ";" spec ${spec})
   list(GET spec 0 topic)
   list(GET spec 1 hz)
   list(GET spec 2 tolerance)
-  add_rostest(test/ros/hz.test ARGS topic:=${topic} hz:=${hz} hzerror:=${tolerance} DEPENDENCIES romeo_nodelets)
+  string(REPLACE "/" "_" name ${topic})
+  add_rostest(test/ros/hz.test ARGS topic:=${topic} name:=${name} hz:=${hz} hzerror:=${tolerance}
+              DEPENDENCIES romeo_nodelets)
 endforeach()
 
 # --- ROS-layer helpers that need no master ---
-catkin_add_gtest(romeo_ros_unit_tests test/ros/test_urdf_mount.cpp)
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")

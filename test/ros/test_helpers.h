@@ -3,6 +3,7 @@
 #define ROMEO_TEST_ROS_TEST_HELPERS_H
 
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <vector>
 
@@ -49,6 +50,8 @@ public:
   bool empty() const { return msgs_.empty(); }
   const Msg& last() const { return *msgs_.back(); }
   void clear() { msgs_.clear(); }
+  /// Publishers this recorder is connected to.
+  std::uint32_t publishers() const { return sub_.getNumPublishers(); }
 
 private:
   ros::Subscriber sub_;
