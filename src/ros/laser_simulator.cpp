@@ -3,6 +3,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include "romeo/core/cast_scene.h"
+#include "romeo/ros/sensor_seed.h"
 #include "romeo/ros/truth_state.h"
 #include "romeo/ros/world_params.h"
 
@@ -26,7 +27,7 @@ LaserSimConfig readLaserSimConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "rate", l.rate_hz);
   readParam(pnh, "range_noise", l.range_noise);
   readParam(pnh, "link", c.link);
-  readSeed(pnh, "seed", c.seed);
+  c.seed = readSensorSeed(pnh, kLaserSeedStream);
   l.validate();
   c.world = readWorldConfig(pnh);
   return c;

@@ -8,7 +8,7 @@
 
 #include "romeo/DcxState.h"
 #include "romeo/core/kinematics.h"
-#include "romeo/core/random.h"
+#include "romeo/ros/sensor_seed.h"
 
 namespace romeo
 {
@@ -41,7 +41,7 @@ MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
   double orientation_deg = 0.0;
   readParam(pnh, "orientation_deg", orientation_deg);
   c.initial_pose.theta = orientation_deg * M_PI / 180.0;
-  readSeed(pnh, "seed", c.seed);
+  c.seed = readSensorSeed(pnh, kDcxSeedStream);
   c.validate();
   return c;
 }
@@ -53,7 +53,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   , log_name_(log_name)
   , model_(config.vehicle, config.initial_pose)
   , guard_(config.vehicle, config.cmd_timeout)
-  , dcx_sensor_(config.dcx, config.vehicle, deriveSeed(config.seed, 0))
+  , dcx_sensor_(config.dcx, config.vehicle, config.seed)
 {
   dcx_pub_ = nh.advertise<DcxState>("dcx", 10);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);

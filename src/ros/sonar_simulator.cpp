@@ -4,6 +4,7 @@
 
 #include "romeo/core/cast_scene.h"
 #include "romeo/core/config_check.h"
+#include "romeo/ros/sensor_seed.h"
 #include "romeo/ros/truth_state.h"
 #include "romeo/ros/world_params.h"
 
@@ -24,7 +25,7 @@ SonarSimConfig readSonarSimConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "specular_angle", s.specular_angle);
   readParam(pnh, "specular_probability", s.specular_probability);
   readParam(pnh, "count", c.count);
-  readSeed(pnh, "seed", c.seed);
+  c.seed = readSensorSeed(pnh, kSonarSeedStream);
   s.validate();
   if (c.count < 1 || c.count > 64)
     throw ConfigError("count", "must be within [1, 64] (got " + std::to_string(c.count) + ")");

@@ -20,7 +20,7 @@ struct MotionConfig
   double control_period = 0.05;  ///< T_CONTROL (s): dcx and joint_states period, a multiple of step_period
   double cmd_timeout = 0.5;      ///< watchdog (s): speed reference -> 0 after this long without a command
   SeedPose initial_pose;         ///< seed frame: x, y (m), theta (rad from +Y, CCW)
-  std::uint64_t seed = 0;        ///< base seed of every noise stream
+  std::uint64_t seed = 0;        ///< seed of the DCX noise stream
 
   void validate() const;
   /// Physics steps per control period (control_period / step_period, an integer after validate()).
