@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
   std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros urdf)
+  tf2 tf2_ros urdf std_srvs rosgraph_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
@@ -37,8 +37,11 @@ add_library(romeo_core
   # vehicle model (the seed)
   src/core/ackermann.cpp
   src/core/command_guard.cpp
+  src/core/command_script.cpp
   src/core/config_check.cpp
   src/core/dcx_sensor.cpp
+  src/core/fleet_config.cpp
+  src/core/fleet_registry.cpp
   src/core/ham_args.cpp
   src/core/kinematics.cpp
   src/core/motion_config.cpp
@@ -55,6 +58,7 @@ add_library(romeo_core
   src/core/ray_caster_march.cpp
   src/core/scene.cpp
   src/core/sonar_ring.cpp
+  src/core/step_barrier.cpp
   src/core/world.cpp
   src/core/world_cache.cpp
   src/core/world_voxels.cpp
@@ -85,7 +89,9 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
+  src/ros/command_player.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/fleet_spawner.cpp
   src/ros/gps_publisher.cpp
   src/ros/gps_simulator.cpp
   src/ros/ground_truth_tf.cpp
@@ -95,7 +101,9 @@ add_library(romeo_ros
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
   src/ros/sensor_seed.cpp
+  src/ros/sim_clock.cpp
   src/ros/sonar_simulator.cpp
+  src/ros/truth_feed.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp
@@ -107,11 +115,13 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
+  src/nodelets/command_player_nodelet.cpp
   src/nodelets/gps_simulator_nodelet.cpp
   src/nodelets/ground_truth_tf_nodelet.cpp
   src/nodelets/gyro_simulator_nodelet.cpp
   src/nodelets/laser_simulator_nodelet.cpp
   src/nodelets/motion_simulator_nodelet.cpp
+  src/nodelets/sim_clock_nodelet.cpp
   src/nodelets/odometry_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
   src/nodelets/world_markers_nodelet.cpp)
@@ -122,6 +132,10 @@ target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
 add_executable(ham_simulator src/ham_simulator.cpp)
 target_link_libraries(ham_simulator romeo_core)
 target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
+
+add_executable(fleet_manager src/fleet_manager.cpp)
+target_link_libraries(fleet_manager romeo_ros)
+target_compile_options(fleet_manager PRIVATE ${ROMEO_WARNINGS})
 
 # Map tools (`rosrun romeo scene_to_bt|occupancy_to_bt`) and the caster benchmark: YAML and images are
 # read here, never in romeo_core.
@@ -148,7 +162,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator scene_to_bt occupancy_to_bt caster_benchmark
+install(TARGETS ham_simulator fleet_manager scene_to_bt occupancy_to_bt caster_benchmark
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

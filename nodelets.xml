@@ -15,6 +15,12 @@
     <class name="romeo/WorldMarkers" type="romeo::WorldMarkersNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulation only: the world as a latched MarkerArray (CUBE_LISTs coloured by height).</description>
     </class>
+    <class name="romeo/CommandPlayer" type="romeo::CommandPlayerNodelet" base_class_type="nodelet::Nodelet">
+      <description>Plays a scripted [t, speed, curvature] sequence onto cmd, stamped ahead, timed by ground_truth.</description>
+    </class>
+    <class name="romeo/SimClock" type="romeo::SimClockNodelet" base_class_type="nodelet::Nodelet">
+      <description>Simulated time: /clock at real_time_factor, in lockstep with the manager's vehicles.</description>
+    </class>
     <class name="romeo/GroundTruthTf" type="romeo::GroundTruthTfNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulation only: map -> odom from ground_truth and odom, so rviz shows the true pose.</description>
     </class>

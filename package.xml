@@ -26,6 +26,8 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>urdf</depend>
+  <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>geographiclib</depend>

@@ -15,7 +15,14 @@
   <arg name="world_markers" default="true"/>    <!-- latched /world_markers for rviz (simulation only) -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="scenario" default=""/>             <!-- scripted commands (romeo/CommandPlayer), e.g. config/scenario_demo.yaml -->
+  <arg name="use_sim_time" default="false"/>    <!-- true: simulated time from romeo/SimClock on /clock -->
+  <arg name="real_time_factor" default="1.0"/>  <!-- with use_sim_time: 1 real time, 10 ten times faster, 0 flat out -->
+  <arg name="autostart" default="true"/>        <!-- with use_sim_time: false holds time until sim_clock/start is called -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
+
+  <!-- Before any node starts, so that every node picks it up. -->
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
     <param name="num_worker_threads" value="2"/>
@@ -35,8 +42,18 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="laser" value="$(arg laser)"/>
     <arg name="sonar" value="$(arg sonar)"/>
+    <arg name="scenario" value="$(arg scenario)"/>
     <arg name="ns" value="$(arg ns)"/>
   </include>
+
+  <!-- Time starts once every nodelet of the vehicle is in the lockstep barrier (so that runs replay). -->
+  <node if="$(arg use_sim_time)" pkg="nodelet" type="nodelet" name="sim_clock"
+        args="load romeo/SimClock $(arg ns)/manager" output="screen">
+    <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
+    <param name="autostart" value="$(arg autostart)"/>
+    <param name="wait_for" type="int" value="$(eval 2 + int(truth_tf) + int(laser) + int(sonar) + int(gps) + int(gyro)
+                                                + int(scenario != ''))"/>
+  </node>
 
   <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
         args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">

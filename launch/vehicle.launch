@@ -15,6 +15,7 @@
   <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap .bt/.ot, shared per manager -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="scenario" default=""/>             <!-- YAML with `commands: [[t, speed, curvature], ...]` to play onto cmd -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <group ns="$(arg ns)">
@@ -64,7 +65,15 @@
     </node>
 
     <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
-          args="load romeo/GroundTruthTf $(arg manager)" output="screen"/>
+          args="load romeo/GroundTruthTf $(arg manager)" output="screen">
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
+
+    <node if="$(eval scenario != '')" pkg="nodelet" type="nodelet" name="command_player"
+          args="load romeo/CommandPlayer $(arg manager)" output="screen">
+      <rosparam file="$(arg scenario)" command="load"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="tf_prefix" value="$(arg ns)"/>

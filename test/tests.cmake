@@ -6,6 +6,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_command_guard.cpp
   test/core/test_config.cpp
   test/core/test_dcx_sensor.cpp
+  test/core/test_fleet_time.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_odometry_integrator.cpp

@@ -1,6 +1,8 @@
 #include "romeo/core/odometry_integrator.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "romeo/core/config_check.h"
 #include "romeo/core/kinematics.h"
@@ -27,37 +29,62 @@ void OdometryIntegrator::reset()
   *this = OdometryIntegrator(config_);
 }
 
+namespace
+{
+// Enough history for motor-controller samples that trail the gyro by a few periods.
+constexpr double kGyroHistory = 2.0;  // s
+}  // namespace
+
 void OdometryIntegrator::addGyro(double t, double yaw_rate)
 {
   if (!std::isfinite(t) || !std::isfinite(yaw_rate))
     return;
-  if (have_gyro_ && t > gyro_t_)
-    gyro_angle_ += yaw_rate * (t - gyro_t_);  // the sample is the mean rate over the interval it closes
-  if (!have_gyro_ || t > gyro_t_)
+  if (gyro_.empty())
   {
-    gyro_t_ = t;
-    gyro_rate_ = yaw_rate;
+    gyro_.push_back(GyroPoint{ t, 0.0, yaw_rate });
+    return;
   }
-  have_gyro_ = true;
+  if (!(t > gyro_.back().t))
+    return;  // repeated or out-of-order sample
+  // The sample is the mean rate over the interval it closes.
+  gyro_.push_back(GyroPoint{ t, gyro_.back().angle + yaw_rate * (t - gyro_.back().t), yaw_rate });
+  while (gyro_.size() > 2 && gyro_[1].t < t - kGyroHistory)
+    gyro_.pop_front();
 }
 
 double OdometryIntegrator::gyroAngleAt(double t) const
 {
-  // Samples and motor-controller stamps are not aligned: hold the last rate up to t.
-  return gyro_angle_ + gyro_rate_ * (t - gyro_t_);
+  // Piecewise-constant rate between samples; beyond the ends, hold the nearest sample's rate.
+  if (t >= gyro_.back().t)
+    return gyro_.back().angle + gyro_.back().rate * (t - gyro_.back().t);
+  auto it = std::lower_bound(gyro_.begin(), gyro_.end(), t, [](const GyroPoint& p, double x) { return p.t < x; });
+  if (it == gyro_.begin())
+    return it->angle - it->rate * (it->t - t);
+  const GyroPoint& prev = *std::prev(it);
+  return prev.angle + it->rate * (t - prev.t);
+}
+
+bool OdometryIntegrator::gyroCovers(double t) const
+{
+  // Decided from stamps alone, not from what has arrived so far, so that the result does not depend on
+  // the order in which gyro and motor-controller messages are delivered.
+  auto it = std::lower_bound(gyro_.begin(), gyro_.end(), t, [](const GyroPoint& p, double x) { return p.t < x; });
+  if (it != gyro_.end() && it->t - t <= config_.gyro_timeout)
+    return true;
+  return it != gyro_.begin() && t - std::prev(it)->t <= config_.gyro_timeout;
 }
 
 bool OdometryIntegrator::addDcx(double t, double speed, double curvature)
 {
   if (!std::isfinite(t) || !std::isfinite(speed) || !std::isfinite(curvature))
     return false;
-  const bool gyro_fresh = have_gyro_ && std::fabs(t - gyro_t_) <= config_.gyro_timeout;
+  const bool gyro_fresh = gyroCovers(t);
   if (!started_)
   {
     started_ = true;
     last_t_ = t;
     last_curvature_ = curvature;
-    gyro_angle_at_dcx_ = have_gyro_ ? gyroAngleAt(t) : 0.0;
+    gyro_angle_at_dcx_ = hasGyro() ? gyroAngleAt(t) : 0.0;
     estimate_.speed = speed;
     estimate_.yaw_rate = speed * curvature;
     return true;
@@ -70,7 +97,7 @@ bool OdometryIntegrator::addDcx(double t, double speed, double curvature)
   // curvature over the period so that constant steering gives an exact arc.
   const double ds = speed * dt;
   double dtheta = ds * 0.5 * (curvature + last_curvature_);
-  const double gyro_angle = have_gyro_ ? gyroAngleAt(t) : 0.0;
+  const double gyro_angle = hasGyro() ? gyroAngleAt(t) : 0.0;
   if (gyro_fresh)
     dtheta = gyro_angle - gyro_angle_at_dcx_;
   gyro_angle_at_dcx_ = gyro_angle;

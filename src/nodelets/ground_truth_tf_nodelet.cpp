@@ -6,6 +6,7 @@
 
 #include "romeo/nodelets/start_component.h"
 #include "romeo/ros/ground_truth_tf.h"
+#include "romeo/ros/params.h"
 
 namespace romeo
 {
@@ -14,7 +15,12 @@ class GroundTruthTfNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] { return std::make_unique<GroundTruthTf>(getNodeHandle()); });
+    startComponent(getName(), impl_, [this] {
+      const ros::NodeHandle& pnh = getPrivateNodeHandle();
+      int robot_id = 0;
+      readParam(pnh, "robot_id", robot_id);
+      return std::make_unique<GroundTruthTf>(getNodeHandle(), robot_id, RobotFrames::read(pnh).world, getName());
+    });
   }
   std::unique_ptr<GroundTruthTf> impl_;
 };

@@ -6,6 +6,7 @@
 
 #include "romeo/nodelets/start_component.h"
 #include "romeo/ros/motion_simulator.h"
+#include "romeo/ros/urdf_mount.h"
 
 namespace romeo
 {
@@ -15,8 +16,11 @@ class MotionSimulatorNodelet : public nodelet::Nodelet
   void onInit() override
   {
     startComponent(getName(), impl_, [this] {
-      return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(getPrivateNodeHandle()),
-                                               RobotFrames::read(getPrivateNodeHandle()), getName());
+      const ros::NodeHandle& pnh = getPrivateNodeHandle();
+      int robot_id = 0;
+      readParam(pnh, "robot_id", robot_id);
+      return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(pnh), RobotFrames::read(pnh), getName(),
+                                               robot_id, readBodyBox(pnh, "base_link"));
     });
   }
   std::unique_ptr<MotionSimulator> impl_;

@@ -31,7 +31,11 @@ DeadReckoningConfig readDeadReckoningConfig(const ros::NodeHandle& pnh)
 
 DeadReckoning::DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& config, const RobotFrames& frames,
                              const std::string& log_name)
-  : config_(config), frames_(frames), log_name_(log_name), integrator_(config.odometry)
+  : config_(config)
+  , frames_(frames)
+  , log_name_(log_name)
+  , integrator_(config.odometry)
+  , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
 {
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
   dcx_sub_ = nh.subscribe("dcx", 20, &DeadReckoning::dcxCb, this, ros::TransportHints().tcpNoDelay());
@@ -42,11 +46,37 @@ DeadReckoning::DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& conf
 void DeadReckoning::gyroCb(const sensor_msgs::Imu::ConstPtr& msg)
 {
   integrator_.addGyro(msg->header.stamp.toSec(), msg->angular_velocity.z);
+  drain();
 }
 
 void DeadReckoning::dcxCb(const DcxState::ConstPtr& msg)
 {
-  const double t = msg->header.stamp.toSec();
+  if (!config_.use_gyro)
+  {
+    integrate(*msg);
+    return;
+  }
+  // The gyro and the motor controller are separate publishers: hold each dcx sample until the gyro has
+  // passed its stamp, so the heading integral is the same whichever message the manager delivers first.
+  held_.push_back(msg);
+  drain();
+}
+
+void DeadReckoning::drain()
+{
+  while (!held_.empty() &&
+         integrator_.gyroReadyFor(held_.front()->header.stamp.toSec(), held_.back()->header.stamp.toSec()))
+  {
+    const DcxState::ConstPtr msg = held_.front();
+    held_.pop_front();
+    integrate(*msg);
+  }
+}
+
+void DeadReckoning::integrate(const DcxState& dcx)
+{
+  const ScopedReport done(barrier_, dcx.header.stamp);
+  const double t = dcx.header.stamp.toSec();
   if (last_stamp_ >= 0.0 && t < last_stamp_)
   {
     // Time went backwards (a bag looped, or sim time restarted): start again rather than integrate
@@ -54,7 +84,7 @@ void DeadReckoning::dcxCb(const DcxState::ConstPtr& msg)
     ROS_WARN("[%s] dcx stamp went back %.3f s: odometry reset", log_name_.c_str(), last_stamp_ - t);
     integrator_.reset();
   }
-  if (!integrator_.addDcx(t, msg->speed, msg->curvature))
+  if (!integrator_.addDcx(t, dcx.speed, dcx.curvature))
   {
     ROS_ERROR_THROTTLE(1.0, "[%s] ignored a dcx sample (non-finite, or repeated stamp %.3f)", log_name_.c_str(), t);
     return;
@@ -65,7 +95,7 @@ void DeadReckoning::dcxCb(const DcxState::ConstPtr& msg)
   tf2::Quaternion q;
   q.setRPY(0.0, 0.0, e.yaw);
   nav_msgs::Odometry::Ptr odom(new nav_msgs::Odometry);
-  odom->header.stamp = msg->header.stamp;
+  odom->header.stamp = dcx.header.stamp;
   odom->header.frame_id = frames_.odom;
   odom->child_frame_id = frames_.base;
   odom->pose.pose.position.x = e.x;

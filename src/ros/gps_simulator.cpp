@@ -47,6 +47,22 @@ GnssOutage parseOutage(const XmlRpc::XmlRpcValue& v, const std::string& name)
   return o;
 }
 
+// Under the in-process clock the receiver is called at a period that hits both its fix epochs
+// (1/rate_hz) and their release times (+ latency): the greatest common divisor of the two, in ms.
+double feedPeriod(const GnssConfig& g)
+{
+  std::int64_t a = std::llround(1000.0 / g.rate_hz), b = std::llround(1000.0 * g.latency_s);
+  if (a <= 0)
+    return 0.01;
+  while (b != 0)
+  {
+    const std::int64_t r = a % b;
+    a = b;
+    b = r;
+  }
+  return static_cast<double>(std::max<std::int64_t>(a, 1)) / 1000.0;
+}
+
 }  // namespace
 
 std::vector<GnssOutage> parseOutages(const XmlRpc::XmlRpcValue& value, const std::string& param)
@@ -101,6 +117,7 @@ GpsSimulatorConfig readGpsSimulatorConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "random_outage_duration_s", g.random_outage_duration_s);
   g.seed = readSensorSeed(pnh, kGpsSeedStream);
   readParam(pnh, "link", c.link);
+  readParam(pnh, "robot_id", c.robot_id);
   requireNonEmpty("link", c.link);
   g.validate();
   return c;
@@ -114,8 +131,8 @@ GpsSimulator::GpsSimulator(ros::NodeHandle nh, const GpsSimulatorConfig& config,
   , log_name_(log_name)
   , model_(config.gnss)
   , publisher_(nh, GpsPublisherConfig{ frames.frame(config.link) })
+  , feed_(nh, log_name, config.robot_id, feedPeriod(config.gnss), [this](const TruthState& t) { onTruth(t); })
 {
-  truth_sub_ = nh.subscribe("ground_truth", 100, &GpsSimulator::truthCb, this, ros::TransportHints().tcpNoDelay());
 }
 
 void GpsSimulator::restart(double t0)
@@ -124,16 +141,15 @@ void GpsSimulator::restart(double t0)
   started_ = true;
 }
 
-void GpsSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+void GpsSimulator::onTruth(const TruthState& truth)
 {
-  if (msg->header.frame_id != frames_.world)
+  if (!truth.frame_id.empty() && truth.frame_id != frames_.world)
   {
     // The datum anchors the world frame: a truth in another frame would give wrong coordinates.
     ROS_ERROR_THROTTLE(5.0, "[%s] ground_truth in frame '%s', expected '%s': ignored", log_name_.c_str(),
-                       msg->header.frame_id.c_str(), frames_.world.c_str());
+                       truth.frame_id.c_str(), frames_.world.c_str());
     return;
   }
-  const TruthState truth = truthFromOdometry(*msg);
   const Eigen::Vector3d pos = truth.world_from_base * antenna_;
   const Eigen::Vector3d vel = truth.pointVelocityWorld(antenna_);
   if (!pos.allFinite() || !vel.allFinite())

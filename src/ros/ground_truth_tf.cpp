@@ -1,73 +1,51 @@
 #include "romeo/ros/ground_truth_tf.h"
 
 #include <geometry_msgs/TransformStamped.h>
-#include <tf2/convert.h>
+
+#include "romeo/core/fleet_registry.h"
 
 namespace romeo
 {
-namespace
-{
-// Both streams come from the same simulator step with identical stamps; a few steps of buffer absorb
-// the order in which the manager's threads deliver them.
-constexpr std::size_t kMaxPending = 20;
 
-tf2::Transform toTransform(const geometry_msgs::Pose& p)
+GroundTruthTf::GroundTruthTf(ros::NodeHandle nh, int robot_id, const std::string& world_frame,
+                             const std::string& log_name)
+  : robot_id_(robot_id)
+  , world_frame_(world_frame)
+  , log_name_(log_name)
+  , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
 {
-  return tf2::Transform(tf2::Quaternion(p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w),
-                        tf2::Vector3(p.position.x, p.position.y, p.position.z));
-}
-
-template <typename Map>
-void trim(Map& m)
-{
-  while (m.size() > kMaxPending)
-    m.erase(m.begin());
-}
-}  // namespace
-
-GroundTruthTf::GroundTruthTf(ros::NodeHandle nh)
-{
-  truth_sub_ = nh.subscribe("ground_truth", 20, &GroundTruthTf::truthCb, this);
-  odom_sub_ = nh.subscribe("odom", 20, &GroundTruthTf::odomCb, this);
-}
-
-void GroundTruthTf::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
-{
-  truth_[msg->header.stamp] = msg;
-  trim(truth_);
-  match(msg->header.stamp);
+  odom_sub_ = nh.subscribe("odom", 100, &GroundTruthTf::odomCb, this);
 }
 
 void GroundTruthTf::odomCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  odom_[msg->header.stamp] = msg;
-  trim(odom_);
-  match(msg->header.stamp);
-}
-
-void GroundTruthTf::match(const ros::Time& stamp)
-{
-  auto t = truth_.find(stamp);
-  auto o = odom_.find(stamp);
-  if (t == truth_.end() || o == odom_.end())
+  const ScopedReport done(barrier_, msg->header.stamp);
+  BodyState truth;
+  if (!FleetRegistry::instance().stateAt(robot_id_, msg->header.stamp.toSec(), truth))
+  {
+    ROS_WARN_THROTTLE(5.0, "[%s] no true pose of robot %d in this manager: no map -> odom", log_name_.c_str(),
+                      robot_id_);
     return;
+  }
   // map->base (truth) = map->odom * odom->base (estimate)  =>  map->odom = truth * estimate^-1
-  const tf2::Transform map_odom = toTransform(t->second->pose.pose) * toTransform(o->second->pose.pose).inverse();
+  const auto& p = msg->pose.pose.position;
+  const auto& q = msg->pose.pose.orientation;
+  const Eigen::Isometry3d odom_base =
+      Eigen::Translation3d(p.x, p.y, p.z) * Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+  const Eigen::Isometry3d map_odom = truth.world_from_base * odom_base.inverse();
+  const Eigen::Quaterniond r(map_odom.linear());
   geometry_msgs::TransformStamped tf;
-  tf.header.stamp = stamp;
-  tf.header.frame_id = t->second->header.frame_id;
-  tf.child_frame_id = o->second->header.frame_id;
-  tf.transform.translation.x = map_odom.getOrigin().x();
-  tf.transform.translation.y = map_odom.getOrigin().y();
-  tf.transform.translation.z = map_odom.getOrigin().z();
-  const tf2::Quaternion q = map_odom.getRotation();
-  tf.transform.rotation.x = q.x();
-  tf.transform.rotation.y = q.y();
-  tf.transform.rotation.z = q.z();
-  tf.transform.rotation.w = q.w();
+  tf.header.stamp = msg->header.stamp;
+  tf.header.frame_id = world_frame_;
+  tf.child_frame_id = msg->header.frame_id;
+  tf.transform.translation.x = map_odom.translation().x();
+  tf.transform.translation.y = map_odom.translation().y();
+  tf.transform.translation.z = map_odom.translation().z();
+  tf.transform.rotation.x = r.x();
+  tf.transform.rotation.y = r.y();
+  tf.transform.rotation.z = r.z();
+  tf.transform.rotation.w = r.w();
   tf_broadcaster_.sendTransform(tf);
-  truth_.erase(truth_.begin(), std::next(t));
-  odom_.erase(odom_.begin(), std::next(o));
 }
 
 }  // namespace romeo

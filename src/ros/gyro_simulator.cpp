@@ -31,6 +31,7 @@ GyroSimulatorConfig readGyroSimulatorConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "range_dps", g.range_dps);
   g.seed = readSensorSeed(pnh, kGyroSeedStream);
   readParam(pnh, "link", c.link);
+  readParam(pnh, "robot_id", c.robot_id);
   requireNonEmpty("link", c.link);
   g.validate();
   return c;
@@ -43,13 +44,12 @@ GyroSimulator::GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& conf
   , log_name_(log_name)
   , model_(config.gyro)
   , publisher_(nh, GyroPublisherConfig{ frames.frame(config.link) })
+  , feed_(nh, log_name, config.robot_id, 1.0 / config.gyro.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
-  truth_sub_ = nh.subscribe("ground_truth", 100, &GyroSimulator::truthCb, this, ros::TransportHints().tcpNoDelay());
 }
 
-void GyroSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+void GyroSimulator::onTruth(const TruthState& truth)
 {
-  const TruthState truth = truthFromOdometry(*msg);
   // The rate about the sensing axis; on a level mount this is angular_velocity_base.z.
   const double rate = axis_.dot(truth.angular_velocity_base);
   if (!std::isfinite(rate))

@@ -3,6 +3,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include "romeo/core/cast_scene.h"
+#include "romeo/core/fleet_registry.h"
 #include "romeo/ros/sensor_seed.h"
 #include "romeo/ros/truth_state.h"
 #include "romeo/ros/world_params.h"
@@ -27,6 +28,7 @@ LaserSimConfig readLaserSimConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "rate", l.rate_hz);
   readParam(pnh, "range_noise", l.range_noise);
   readParam(pnh, "link", c.link);
+  readParam(pnh, "robot_id", c.robot_id);
   c.seed = readSensorSeed(pnh, kLaserSeedStream);
   l.validate();
   c.world = readWorldConfig(pnh);
@@ -43,17 +45,17 @@ LaserSimulator::LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config,
   , mount_(mount)
   , scanner_(config.laser, config.seed)
   , clock_(config.laser.rate_hz)
+  , scan_pub_(nh.advertise<sensor_msgs::LaserScan>("scan", 5))
+  , feed_(nh, log_name, config.robot_id, 1.0 / config.laser.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
-  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
-  truth_sub_ = nh.subscribe("ground_truth", 20, &LaserSimulator::truthCb, this);
 }
 
-void LaserSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+void LaserSimulator::onTruth(const TruthState& truth)
 {
   due_.clear();
   try
   {
-    clock_.advance(msg->header.stamp.toSec(), due_);
+    clock_.advance(truth.stamp, due_);
   }
   catch (const std::invalid_argument& e)
   {
@@ -64,13 +66,15 @@ void LaserSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
   // The scan is taken at the step that reaches its epoch; nobody listening, no casting.
   if (due_.empty() || scan_pub_.getNumSubscribers() == 0)
     return;
-  const TruthState truth = truthFromOdometry(*msg);
-  const CastScene scene(&world_->caster());
-  scanner_.scan(scene, truth.world_from_base * mount_, ranges_);
+  const Eigen::Isometry3d pose = truth.world_from_base * mount_;
+  // The other vehicles of this manager, where they are at the time of the scan.
+  const CastScene scene(&world_->caster(), FleetRegistry::instance().bodiesAt(truth.stamp, config_.robot_id,
+                                                                               pose.translation(), config_.laser.range_max));
+  scanner_.scan(scene, pose, ranges_, config_.robot_id);
 
   const LaserConfig& l = config_.laser;
   sensor_msgs::LaserScan::Ptr scan(new sensor_msgs::LaserScan);
-  scan->header.stamp = msg->header.stamp;
+  scan->header.stamp = truth.time;
   scan->header.frame_id = frame_id_;
   scan->angle_min = static_cast<float>(l.angle_min);
   scan->angle_max = static_cast<float>(l.angle_max);

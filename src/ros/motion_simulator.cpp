@@ -1,17 +1,45 @@
 #include "romeo/ros/motion_simulator.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+
+#include <boost/make_shared.hpp>
+#include <ros/callback_queue_interface.h>
 
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2/LinearMath/Quaternion.h>
 
 #include "romeo/DcxState.h"
+#include "romeo/core/fleet_registry.h"
 #include "romeo/core/kinematics.h"
 #include "romeo/ros/sensor_seed.h"
 
 namespace romeo
 {
+namespace
+{
+// A step handed to the nodelet's own queue by the in-process clock.
+class FunctionCallback : public ros::CallbackInterface
+{
+public:
+  explicit FunctionCallback(std::function<void()> fn) : fn_(std::move(fn)) {}
+  CallResult call() override
+  {
+    fn_();
+    return Success;
+  }
+
+private:
+  std::function<void()> fn_;
+};
+
+// Commands stamped further ahead than this are refused: a clock that far off is a fault, not a plan.
+constexpr double kMaxScheduleAhead = 10.0;  // s
+constexpr std::size_t kMaxScheduled = 1000;
+}  // namespace
 
 MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
 {
@@ -47,43 +75,102 @@ MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
 }
 
 MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
-                                 const std::string& log_name)
+                                 const std::string& log_name, int robot_id, const BodyBox& body)
   : config_(config)
   , frames_(frames)
   , log_name_(log_name)
   , model_(config.vehicle, config.initial_pose)
   , guard_(config.vehicle, config.cmd_timeout)
   , dcx_sensor_(config.dcx, config.vehicle, config.seed)
+  , barrier_(log_name, StepBarrier::Role::Producer, nh.getNamespace())
+  , body_(FleetRegistry::instance().add(robot_id, body.min, body.max))
 {
+  // The start pose, at the current time, so that sensors due before the first step have a truth.
+  const StepBarrier& barrier = StepBarrier::instance();
+  postTruth(barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now());
   dcx_pub_ = nh.advertise<DcxState>("dcx", 10);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
-  cmd_sub_ = nh.subscribe("cmd", 10, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
+  cmd_sub_ = nh.subscribe("cmd", 100, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
+  // On its own (wall time, or a clock from another process) the model follows a ROS timer; with a
+  // romeo/SimClock in this manager, the clock hands every tick to this nodelet's queue instead, so that
+  // no step is ever skipped or merged at any real-time factor.
   timer_ = nh.createTimer(ros::Duration(config_.step_period), &MotionSimulator::timerCb, this);
+  queue_ = nh.getCallbackQueue();
+  barrier_.onTick([this](double t) {
+    const ros::Time stamp(t);
+    queue_->addCallback(boost::make_shared<FunctionCallback>([this, stamp] {
+                          // The ROS timer is not needed any more; left running, every timer of the
+                          // manager would be re-sorted at each /clock message.
+                          if (timer_.isValid())
+                            timer_.stop();
+                          step(stamp);
+                        }),
+                        reinterpret_cast<std::uint64_t>(this));
+  });
+}
+
+MotionSimulator::~MotionSimulator()
+{
+  FleetRegistry::instance().remove(body_);
+  barrier_.onTick(nullptr);
+  queue_->removeByID(reinterpret_cast<std::uint64_t>(this));
 }
 
 void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
 {
-  const CommandResult r = guard_.submit(ros::Time::now().toSec(), msg->speed, msg->curvature);
+  // Under the in-process clock its exact time; /clock (and so ros::Time::now()) may be thinned out.
+  const StepBarrier& barrier = StepBarrier::instance();
+  const ros::Time now = barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now();
+  if (!msg->header.stamp.isZero() && msg->header.stamp > now)
+  {
+    if ((msg->header.stamp - now).toSec() > kMaxScheduleAhead || scheduled_.size() >= kMaxScheduled)
+    {
+      ROS_ERROR_THROTTLE(1.0, "[%s] refused a command stamped %.3f s ahead (at most %.0f s, %zu queued)",
+                         log_name_.c_str(), (msg->header.stamp - now).toSec(), kMaxScheduleAhead, scheduled_.size());
+      return;
+    }
+    auto at = std::upper_bound(scheduled_.begin(), scheduled_.end(), msg->header.stamp,
+                               [](const ros::Time& t, const DriveCommand::ConstPtr& c) { return t < c->header.stamp; });
+    scheduled_.insert(at, msg);
+    return;
+  }
+  apply(now.toSec(), *msg);
+}
+
+void MotionSimulator::apply(double t, const DriveCommand& cmd)
+{
+  const CommandResult r = guard_.submit(t, cmd.speed, cmd.curvature);
   if (r.verdict == CommandVerdict::RejectedNonFinite)
   {
     ROS_ERROR_THROTTLE(1.0, "[%s] rejected a non-finite command (speed %f, curvature %f): ignored", log_name_.c_str(),
-                       msg->speed, msg->curvature);
+                       cmd.speed, cmd.curvature);
   }
   else if (r.verdict == CommandVerdict::Clamped)
   {
     ROS_WARN_THROTTLE(1.0, "[%s] command (speed %.3f m/s, curvature %.4f 1/m) limited to (%.3f, %.4f)",
-                      log_name_.c_str(), msg->speed, msg->curvature, r.clamped.reference.speed,
+                      log_name_.c_str(), cmd.speed, cmd.curvature, r.clamped.reference.speed,
                       r.clamped.reference.curvature);
   }
 }
 
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
 {
-  // dt is the configured step, never a clock difference, so a run replays identically; the stamp
-  // is the tick's expected time, which advances by exactly one step per tick.
-  const ros::Time stamp = event.current_expected;
+  if (StepBarrier::instance().claimed())
+    return;  // an in-process SimClock drives the steps
+  // The tick's expected time advances by exactly one step per tick.
+  step(event.current_expected);
+}
+
+void MotionSimulator::step(const ros::Time& stamp)
+{
+  // dt is the configured step, never a clock difference, so a run replays identically.
   const double t = stamp.toSec();
+  while (!scheduled_.empty() && scheduled_.front()->header.stamp <= stamp)
+  {
+    apply(scheduled_.front()->header.stamp.toSec(), *scheduled_.front());
+    scheduled_.pop_front();
+  }
   const bool timed_out = guard_.timedOut(t);
   if (timed_out && !was_timed_out_)
     ROS_WARN("[%s] no valid command for %.2f s: stopping", log_name_.c_str(), config_.cmd_timeout);
@@ -92,6 +179,9 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
   const double distance_before = model_.state().distance;
   model_.step(guard_.reference(t), config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);
+  // Other nodelets (casters of other vehicles, ground_truth_tf) read the truth from the registry: it is
+  // posted before anything is published.
+  postTruth(stamp);
   // The seed's control thread: the motor controller reports once per control period.
   if (++steps_since_control_ >= config_.stepsPerControl())
   {
@@ -99,6 +189,7 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
     publishControl(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
   }
   publishTruth(stamp);
+  barrier_.report(stamp);
 }
 
 void MotionSimulator::publishControl(const ros::Time& stamp, const DcxMeasurement& m)
@@ -124,9 +215,22 @@ void MotionSimulator::publishControl(const ros::Time& stamp, const DcxMeasuremen
   joints_pub_.publish(joints);
 }
 
+void MotionSimulator::postTruth(const ros::Time& stamp)
+{
+  const VehicleState& s = model_.state();
+  BodyState body;
+  body.t = stamp.toSec();
+  body.world_from_base = Eigen::Translation3d(s.pose.x, s.pose.y, 0.0) *
+                         Eigen::AngleAxisd(rep103YawFromSeed(s.pose.theta), Eigen::Vector3d::UnitZ());
+  body.speed = s.speed;
+  body.yaw_rate = s.yaw_rate;
+  FleetRegistry::instance().post(body_, body);
+}
+
 void MotionSimulator::publishTruth(const ros::Time& stamp)
 {
   const VehicleState& s = model_.state();
+
   nav_msgs::Odometry::Ptr truth(new nav_msgs::Odometry);
   truth->header.stamp = stamp;
   truth->header.frame_id = frames_.world;

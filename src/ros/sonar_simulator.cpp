@@ -3,6 +3,7 @@
 #include <sensor_msgs/Range.h>
 
 #include "romeo/core/cast_scene.h"
+#include "romeo/core/fleet_registry.h"
 #include "romeo/core/config_check.h"
 #include "romeo/ros/sensor_seed.h"
 #include "romeo/ros/truth_state.h"
@@ -10,6 +11,25 @@
 
 namespace romeo
 {
+
+namespace
+{
+std::vector<ros::Publisher> advertiseRing(ros::NodeHandle& nh, int count)
+{
+  std::vector<ros::Publisher> pubs;
+  for (int i = 0; i < count; ++i)
+    pubs.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + std::to_string(i), 5));
+  return pubs;
+}
+
+std::vector<std::string> ringFrames(const RobotFrames& frames, int count)
+{
+  std::vector<std::string> ids;
+  for (int i = 0; i < count; ++i)
+    ids.push_back(frames.frame("sonar_" + std::to_string(i) + "_link"));
+  return ids;
+}
+}  // namespace
 
 SonarSimConfig readSonarSimConfig(const ros::NodeHandle& pnh)
 {
@@ -25,6 +45,7 @@ SonarSimConfig readSonarSimConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "specular_angle", s.specular_angle);
   readParam(pnh, "specular_probability", s.specular_probability);
   readParam(pnh, "count", c.count);
+  readParam(pnh, "robot_id", c.robot_id);
   c.seed = readSensorSeed(pnh, kSonarSeedStream);
   s.validate();
   if (c.count < 1 || c.count > 64)
@@ -37,17 +58,14 @@ SonarSimulator::SonarSimulator(ros::NodeHandle nh, const SonarSimConfig& config,
                                std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
                                const std::string& log_name)
   : config_(config)
+  , frame_ids_(ringFrames(frames, config.count))
   , log_name_(log_name)
   , world_(std::move(world))
   , ring_(config.sonar, std::move(mounts), config.seed)
   , clock_(config.sonar.rate_hz)
+  , pubs_(advertiseRing(nh, config.count))
+  , feed_(nh, log_name, config.robot_id, 1.0 / config.sonar.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
-  for (int i = 0; i < config_.count; ++i)
-  {
-    frame_ids_.push_back(frames.frame("sonar_" + std::to_string(i) + "_link"));
-    pubs_.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + std::to_string(i), 5));
-  }
-  truth_sub_ = nh.subscribe("ground_truth", 20, &SonarSimulator::truthCb, this);
 }
 
 bool SonarSimulator::anyoneListening() const
@@ -58,12 +76,12 @@ bool SonarSimulator::anyoneListening() const
   return false;
 }
 
-void SonarSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+void SonarSimulator::onTruth(const TruthState& truth)
 {
   due_.clear();
   try
   {
-    clock_.advance(msg->header.stamp.toSec(), due_);
+    clock_.advance(truth.stamp, due_);
   }
   catch (const std::invalid_argument& e)
   {
@@ -73,12 +91,15 @@ void SonarSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
   }
   if (due_.empty() || !anyoneListening())
     return;
-  const TruthState truth = truthFromOdometry(*msg);
-  ring_.fire(CastScene(&world_->caster()), truth.world_from_base, ranges_);
+  // Everything within reach of any sonar: the ring fits in a few metres around base_link.
+  const double reach = config_.sonar.range_max + 3.0;
+  const CastScene scene(&world_->caster(), FleetRegistry::instance().bodiesAt(
+                                               truth.stamp, config_.robot_id, truth.world_from_base.translation(), reach));
+  ring_.fire(scene, truth.world_from_base, ranges_, config_.robot_id);
   for (std::size_t i = 0; i < pubs_.size(); ++i)
   {
     sensor_msgs::Range::Ptr r(new sensor_msgs::Range);
-    r->header.stamp = msg->header.stamp;
+    r->header.stamp = truth.time;
     r->header.frame_id = frame_ids_[i];
     r->radiation_type = sensor_msgs::Range::ULTRASOUND;
     r->field_of_view = static_cast<float>(config_.sonar.field_of_view);

@@ -13,6 +13,8 @@ TruthState truthFromOdometry(const nav_msgs::Odometry& msg)
 {
   TruthState s;
   s.stamp = msg.header.stamp.toSec();
+  s.time = msg.header.stamp;
+  s.frame_id = msg.header.frame_id;
   const auto& p = msg.pose.pose.position;
   const auto& q = msg.pose.pose.orientation;
   s.world_from_base = Eigen::Isometry3d::Identity();

@@ -95,6 +95,34 @@ TEST_F(OdometryIntegratorTest, GyroHeadingReplacesTheSteering)
   EXPECT_NEAR(e.y, truth.y, 0.05);
 }
 
+TEST_F(OdometryIntegratorTest, ResultDoesNotDependOnTheOrderGyroAndDcxArrive)
+{
+  // 50 Hz gyro and 20 Hz dcx over 4 s of turning, the gyro delivered 1, 3 or 5 samples ahead of each
+  // dcx sample. (A dcx sample must wait until the gyro has passed its stamp: the ROS layer holds it.)
+  auto gyroRate = [](int i) { return 0.2 + 0.05 * std::sin(0.3 * i); };
+  auto run = [&](int gyro_lead) {
+    OdometryIntegrator odo{ OdometryConfig{} };
+    int g = 0;
+    for (int d = 0; d <= 80; ++d)
+    {
+      const double t = 0.05 * d;
+      while (0.02 * g <= t + 0.02 * gyro_lead)
+      {
+        odo.addGyro(0.02 * g, gyroRate(g));
+        ++g;
+      }
+      odo.addDcx(t, 1.5, 0.1);
+    }
+    return odo.estimate();
+  };
+  const OdometryEstimate a = run(1), b = run(5), c = run(3);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.y, b.y);
+  EXPECT_EQ(a.yaw, b.yaw);
+  EXPECT_EQ(a.yaw, c.yaw);
+  EXPECT_TRUE(a.heading_from_gyro);
+}
+
 TEST_F(OdometryIntegratorTest, StaleGyroFallsBackToCurvature)
 {
   OdometryConfig config;

@@ -36,6 +36,17 @@ TEST(UrdfMount, SensorsSitWhereTheUrdfPutsThem)
   EXPECT_NEAR(wheel.translation().y(), 0.60, 1e-12);
 }
 
+TEST(UrdfMount, BodyBoxEnclosesTheVehicle)
+{
+  const romeo::BodyBox b = romeo::bodyBoxFromUrdf(shippedUrdf(), "base_link");
+  // Chassis x -0.35..2.05; the laser housing sticks out to 2.195; wheels reach the ground and 0.7 m aside.
+  EXPECT_NEAR(b.min.x(), -0.36 - 0.01, 1e-9);  // rear sonar housing (0.02 m long cylinder along x)
+  EXPECT_NEAR(b.max.x(), 2.12 + 0.075, 1e-9);
+  EXPECT_NEAR(b.min.z(), 0.0, 1e-9);
+  EXPECT_NEAR(b.max.y(), 0.7, 1e-9);
+  EXPECT_NEAR(b.max.z(), 1.985, 1e-9);  // gps antenna on the roof
+}
+
 TEST(UrdfMount, MissingLinksAndBadXmlAreNamed)
 {
   try

@@ -4,6 +4,8 @@
 #ifndef ROMEO_CORE_ODOMETRY_INTEGRATOR_H
 #define ROMEO_CORE_ODOMETRY_INTEGRATOR_H
 
+#include <deque>
+
 #include <Eigen/Core>
 
 namespace romeo
@@ -41,7 +43,18 @@ public:
   explicit OdometryIntegrator(const OdometryConfig& config);
 
   /// A gyro sample at time t (s): yaw rate (rad/s, + CCW) averaged over the time since the last one.
+  /// Samples may arrive before or after the motor-controller samples they overlap: the integrator keeps a
+  /// short history and integrates the rate exactly over each motor-controller interval.
   void addGyro(double t, double yaw_rate);
+  /// Stamp of the latest gyro sample (s); meaningful when hasGyro().
+  double gyroTime() const { return gyro_.empty() ? 0.0 : gyro_.back().t; }
+  bool hasGyro() const { return !gyro_.empty(); }
+  /// True when a motor-controller sample at t (s) can be integrated without waiting for gyro data:
+  /// the gyro has passed t, or it is silent (nothing within gyro_timeout before latest_dcx).
+  bool gyroReadyFor(double t, double latest_dcx) const
+  {
+    return !hasGyro() || gyroTime() >= t || latest_dcx - gyroTime() > config_.gyro_timeout;
+  }
   /// A motor-controller sample at time t (s): speed (m/s) averaged over the last period and the
   /// curvature (1/m) at t. Returns false, and changes nothing, for a non-finite sample or a stamp that
   /// does not advance. The first sample only starts the clock.
@@ -53,16 +66,21 @@ public:
 
 private:
   double gyroAngleAt(double t) const;
+  /// True when a gyro sample lies within gyro_timeout of t (either side).
+  bool gyroCovers(double t) const;
 
   OdometryConfig config_;
   OdometryEstimate estimate_;
   bool started_ = false;
   double last_t_ = 0.0;
   double last_curvature_ = 0.0;
-  bool have_gyro_ = false;
-  double gyro_t_ = 0.0;
-  double gyro_rate_ = 0.0;
-  double gyro_angle_ = 0.0;        ///< integral of the gyro rate up to gyro_t_ (rad)
+  struct GyroPoint
+  {
+    double t;      ///< s
+    double angle;  ///< integral of the rate up to t (rad)
+    double rate;   ///< mean rate over the interval ending at t (rad/s)
+  };
+  std::deque<GyroPoint> gyro_;     ///< recent samples, oldest first
   double gyro_angle_at_dcx_ = 0.0; ///< gyroAngleAt(last_t_)
 };
 

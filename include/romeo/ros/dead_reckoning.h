@@ -3,6 +3,7 @@
 #ifndef ROMEO_ROS_DEAD_RECKONING_H
 #define ROMEO_ROS_DEAD_RECKONING_H
 
+#include <deque>
 #include <string>
 
 #include <ros/ros.h>
@@ -11,6 +12,7 @@
 
 #include "romeo/DcxState.h"
 #include "romeo/core/odometry_integrator.h"
+#include "romeo/ros/barrier_member.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
@@ -37,12 +39,17 @@ public:
 private:
   void dcxCb(const DcxState::ConstPtr& msg);
   void gyroCb(const sensor_msgs::Imu::ConstPtr& msg);
+  /// Integrates the held dcx samples the gyro data now covers, oldest first.
+  void drain();
+  void integrate(const DcxState& msg);
 
   DeadReckoningConfig config_;
   RobotFrames frames_;
   std::string log_name_;
   OdometryIntegrator integrator_;
   double last_stamp_ = -1.0;
+  std::deque<DcxState::ConstPtr> held_;  ///< dcx samples waiting for the gyro to pass their stamp
+  BarrierMember barrier_;
 
   ros::Subscriber dcx_sub_, gyro_sub_;
   ros::Publisher odom_pub_;

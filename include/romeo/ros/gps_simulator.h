@@ -16,6 +16,7 @@
 #include "romeo/core/gnss_model.h"
 #include "romeo/ros/gps_publisher.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/truth_feed.h"
 
 namespace romeo
 {
@@ -27,6 +28,7 @@ struct GpsSimulatorConfig
   /// stamp seen), not from ROS time zero, which is the Unix epoch when the clock is the wall clock.
   GnssConfig gnss;
   std::string link = "gps_link";  ///< URDF link of the antenna: mount and frame id
+  int robot_id = 0;               ///< this vehicle (its truth in the FleetRegistry)
 };
 
 /// Reads every parameter (each optional, see config/gps.yaml) from the private node handle and
@@ -52,7 +54,7 @@ public:
                const RobotFrames& frames, const std::string& log_name);
 
 private:
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTruth(const TruthState& truth);
   /// A fresh model whose outages count from t0 (s): at the first message and after time jumps.
   void restart(double t0);
 
@@ -63,7 +65,7 @@ private:
   GnssModel model_;
   bool started_ = false;
   GpsPublisher publisher_;
-  ros::Subscriber truth_sub_;
+  TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 
 }  // namespace romeo

@@ -4,30 +4,34 @@
 #ifndef ROMEO_ROS_GROUND_TRUTH_TF_H
 #define ROMEO_ROS_GROUND_TRUTH_TF_H
 
-#include <map>
+#include <string>
 
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
-#include <tf2/LinearMath/Transform.h>
 #include <tf2_ros/transform_broadcaster.h>
+
+#include "romeo/ros/barrier_member.h"
 
 namespace romeo
 {
 
-/// Pairs ground_truth and odom messages of the same stamp and publishes map -> odom.
+/// For each odom message, takes the true pose at the same stamp from the FleetRegistry (the vehicle's
+/// MotionSimulator runs in the same manager) and publishes map -> odom.
 class GroundTruthTf
 {
 public:
-  explicit GroundTruthTf(ros::NodeHandle nh);
+  /// robot_id: the vehicle; world_frame: the frame of its true pose (`map`).
+  GroundTruthTf(ros::NodeHandle nh, int robot_id, const std::string& world_frame, const std::string& log_name);
 
 private:
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
-  void match(const ros::Time& stamp);
 
-  std::map<ros::Time, nav_msgs::Odometry::ConstPtr> truth_, odom_;
-  ros::Subscriber truth_sub_, odom_sub_;
+  int robot_id_;
+  std::string world_frame_;
+  std::string log_name_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
+  BarrierMember barrier_;
+  ros::Subscriber odom_sub_;
 };
 
 }  // namespace romeo

@@ -13,6 +13,7 @@
 #include "romeo/core/gyro_model.h"
 #include "romeo/ros/gyro_publisher.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/truth_feed.h"
 
 namespace romeo
 {
@@ -22,6 +23,7 @@ struct GyroSimulatorConfig
 {
   GyroConfig gyro;                 ///< the model
   std::string link = "gyro_link";  ///< URDF link of the gyro: mount (its z is the sensing axis) and frame id
+  int robot_id = 0;                ///< this vehicle (its truth in the FleetRegistry)
 };
 
 /// Reads every parameter (each optional, see config/gyro.yaml) from the private node handle and
@@ -38,14 +40,14 @@ public:
                 const RobotFrames& frames, const std::string& log_name);
 
 private:
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTruth(const TruthState& truth);
 
   GyroSimulatorConfig config_;
   Eigen::Vector3d axis_;  ///< the sensing axis (the gyro's z) in base_link axes, unit
   std::string log_name_;
   GyroModel model_;
   GyroPublisher publisher_;
-  ros::Subscriber truth_sub_;
+  TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 
 }  // namespace romeo

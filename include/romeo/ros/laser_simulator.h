@@ -14,6 +14,7 @@
 #include "romeo/core/sample_clock.h"
 #include "romeo/core/world.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/truth_feed.h"
 
 namespace romeo
 {
@@ -25,6 +26,7 @@ struct LaserSimConfig
   WorldConfig world;
   std::string link = "laser_link";  ///< URDF link of the sensor
   std::uint64_t seed = 0;
+  int robot_id = 0;  ///< this vehicle: its own body is not seen
 };
 
 /// Reads and validates the laser parameters (private node handle).
@@ -38,7 +40,7 @@ public:
                  std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name);
 
 private:
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTruth(const TruthState& truth);
 
   LaserSimConfig config_;
   std::string frame_id_;
@@ -49,8 +51,8 @@ private:
   SampleClock clock_;
   std::vector<double> due_;
   std::vector<float> ranges_;
-  ros::Subscriber truth_sub_;
   ros::Publisher scan_pub_;
+  TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 
 }  // namespace romeo

@@ -14,6 +14,7 @@
 #include "romeo/core/sonar_ring.h"
 #include "romeo/core/world.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/truth_feed.h"
 
 namespace romeo
 {
@@ -25,6 +26,7 @@ struct SonarSimConfig
   WorldConfig world;
   int count = 8;  ///< sonars; sonar i sits at URDF link sonar_<i>_link
   std::uint64_t seed = 0;
+  int robot_id = 0;  ///< this vehicle: its own body is not seen
 };
 
 /// Reads and validates the sonar parameters (private node handle).
@@ -40,7 +42,7 @@ public:
                  const std::string& log_name);
 
 private:
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void onTruth(const TruthState& truth);
   bool anyoneListening() const;
 
   SonarSimConfig config_;
@@ -51,8 +53,8 @@ private:
   SampleClock clock_;
   std::vector<double> due_;
   std::vector<float> ranges_;
-  ros::Subscriber truth_sub_;
   std::vector<ros::Publisher> pubs_;
+  TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 
 }  // namespace romeo

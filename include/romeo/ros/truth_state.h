@@ -3,8 +3,11 @@
 #ifndef ROMEO_ROS_TRUTH_STATE_H
 #define ROMEO_ROS_TRUTH_STATE_H
 
+#include <string>
+
 #include <Eigen/Geometry>
 #include <nav_msgs/Odometry.h>
+#include <ros/time.h>
 
 namespace romeo
 {
@@ -13,6 +16,8 @@ namespace romeo
 struct TruthState
 {
   double stamp = 0.0;                                       ///< s (ROS time of the step)
+  ros::Time time;                                           ///< the same, exact: stamp outputs with it
+  std::string frame_id;  ///< the world frame of the message; empty when taken from the FleetRegistry
   Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();  ///< pose in `map` (m)
   Eigen::Vector3d linear_velocity_base = Eigen::Vector3d::Zero();     ///< m/s in base_link axes
   Eigen::Vector3d angular_velocity_base = Eigen::Vector3d::Zero();    ///< rad/s in base_link axes

@@ -19,6 +19,20 @@ Eigen::Isometry3d mountFromUrdf(const std::string& urdf_xml, const std::string& 
 /// As mountFromUrdf() on the `robot_description` parameter found by searching upwards from nh.
 Eigen::Isometry3d readMount(const ros::NodeHandle& nh, const std::string& base, const std::string& link);
 
+/// An axis-aligned box in base_link (m).
+struct BodyBox
+{
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+
+/// The box around every box and cylinder shape (collision and visual) of the robot, joints at zero:
+/// what other vehicles' sensors hit. Throws std::runtime_error when the XML has no such shapes.
+BodyBox bodyBoxFromUrdf(const std::string& urdf_xml, const std::string& base);
+
+/// As bodyBoxFromUrdf() on the `robot_description` parameter found by searching upwards from nh.
+BodyBox readBodyBox(const ros::NodeHandle& nh, const std::string& base);
+
 }  // namespace romeo
 
 #endif  // ROMEO_ROS_URDF_MOUNT_H

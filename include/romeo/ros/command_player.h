@@ -1,0 +1,39 @@
+// Plays a scripted command sequence (parameter `commands`: a list of [t, speed, curvature]) onto `cmd`,
+// each command stamped with the time it takes effect and published `lead` seconds before it, timed by
+// the ground_truth stamps. Scenarios, benchmarks and the determinism test drive vehicles with it.
+#ifndef ROMEO_ROS_COMMAND_PLAYER_H
+#define ROMEO_ROS_COMMAND_PLAYER_H
+
+#include <string>
+
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include "romeo/core/command_script.h"
+#include "romeo/ros/truth_feed.h"
+
+namespace romeo
+{
+
+/// Reads `commands`, `rate` and `lead` (private node handle) and validates them.
+CommandScriptConfig readCommandScriptConfig(const ros::NodeHandle& private_nh);
+
+/// Subscribes ground_truth, publishes cmd.
+class CommandPlayer
+{
+public:
+  /// robot_id: the vehicle whose truth times the script.
+  CommandPlayer(ros::NodeHandle nh, const CommandScriptConfig& config, int robot_id, const std::string& log_name);
+
+private:
+  void onTruth(const TruthState& truth);
+
+  std::string log_name_;
+  CommandScript script_;
+  ros::Publisher cmd_pub_;
+  TruthFeed feed_;  ///< last: it calls back as soon as it exists
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_COMMAND_PLAYER_H

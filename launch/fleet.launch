@@ -1,0 +1,58 @@
+<!-- A fleet of simulated ROMEO-4R vehicles in one nodelet manager (/fleet_manager), sharing one world:
+     `roslaunch romeo fleet.launch fleet:=$(rospack find romeo)/config/fleet.yaml`.
+     The fleet file lists {id, x, y, orientation[, overrides][, commands]}; a bad entry stops everything
+     before anything starts, with the entry named. Vehicles see each other in their lasers and sonars. -->
+<launch>
+  <arg name="fleet" default="$(find romeo)/config/fleet.yaml"/>
+  <arg name="world" default="$(find romeo)/maps/campus.bt"/>
+  <arg name="seed" default="0"/>
+  <arg name="use_gyro" default="true"/>
+  <arg name="laser" default="true"/>
+  <arg name="sonar" default="true"/>
+  <arg name="gps" default="true"/>
+  <arg name="gyro" default="true"/>
+  <arg name="truth_tf" default="true"/>
+  <arg name="world_markers" default="true"/>
+  <arg name="robot_state_publisher" default="true"/>
+  <arg name="use_sim_time" default="false"/>
+  <arg name="real_time_factor" default="1.0"/>
+  <arg name="autostart" default="true"/>
+  <arg name="ids" default="[]"/>                 <!-- only these robot ids (a YAML list), to split a fleet -->
+  <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
+  <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
+  <arg name="threads" default="2"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <group ns="fleet">
+    <rosparam file="$(arg fleet)" command="load"/>
+    <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
+    <group ns="defaults">
+      <rosparam ns="motion" file="$(find romeo)/config/vehicle.yaml" command="load"/>
+      <rosparam ns="odometry" file="$(find romeo)/config/odometry.yaml" command="load"/>
+      <rosparam ns="laser" file="$(find romeo)/config/laser.yaml" command="load"/>
+      <rosparam ns="sonar" file="$(find romeo)/config/sonar.yaml" command="load"/>
+      <rosparam ns="gps_simulator" file="$(find romeo)/config/gps.yaml" command="load"/>
+      <rosparam ns="gyro_simulator" file="$(find romeo)/config/gyro.yaml" command="load"/>
+      <rosparam ns="ground_truth_tf">{}</rosparam>
+      <rosparam ns="command_player">{rate: 10.0, lead: 0.5}</rosparam>
+    </group>
+  </group>
+
+  <node pkg="romeo" type="fleet_manager" name="$(arg manager)" machine="$(arg machine)" output="screen" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="seed" type="int" value="$(arg seed)"/>
+    <param name="use_gyro" value="$(arg use_gyro)"/>
+    <param name="laser" value="$(arg laser)"/>
+    <param name="sonar" value="$(arg sonar)"/>
+    <param name="gps" value="$(arg gps)"/>
+    <param name="gyro" value="$(arg gyro)"/>
+    <param name="truth_tf" value="$(arg truth_tf)"/>
+    <param name="world_markers" value="$(arg world_markers)"/>
+    <param name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
+    <param name="num_worker_threads" type="int" value="$(arg threads)"/>
+    <rosparam param="ids" subst_value="true">$(arg ids)</rosparam>
+    <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
+    <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>
+  </node>
+</launch>

@@ -1,0 +1,146 @@
+// `fleet_manager`: the nodelet manager of a fleet (launched by fleet.launch). Checks the fleet before
+// anything starts (a bad entry: one FATAL line naming it, exit 1), then loads every vehicle's nodelets
+// into this process (one world, one lockstep barrier, one registry of bodies), a robot_state_publisher
+// per vehicle, the world markers, and with use_sim_time the clock, last, so time starts once all are in.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <nodelet/loader.h>
+#include <ros/ros.h>
+
+#include "romeo/core/config_check.h"
+#include "romeo/ros/fleet_spawner.h"
+
+namespace
+{
+
+using romeo::FleetEntry;
+using romeo::FleetOptions;
+
+pid_t spawn(const std::vector<std::string>& argv)
+{
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    std::vector<char*> args;
+    for (const std::string& a : argv)
+      args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+void stopChildren(const std::vector<pid_t>& children)
+{
+  for (pid_t p : children)
+    kill(p, SIGINT);
+  for (pid_t p : children)
+  {
+    int status = 0;
+    for (int i = 0; i < 300 && waitpid(p, &status, WNOHANG) == 0; ++i)
+      usleep(10000);
+    if (waitpid(p, &status, WNOHANG) == 0)
+    {
+      kill(p, SIGKILL);
+      waitpid(p, &status, 0);
+    }
+  }
+}
+
+bool wanted(const FleetOptions& o, const FleetEntry& e)
+{
+  return o.ids.empty() || std::find(o.ids.begin(), o.ids.end(), e.vehicle.id) != o.ids.end();
+}
+
+bool enabled(const FleetOptions& o, const FleetEntry& e, const std::string& nodelet)
+{
+  if (nodelet == "laser")
+    return o.laser;
+  if (nodelet == "sonar")
+    return o.sonar;
+  if (nodelet == "gps_simulator")
+    return o.gps;
+  if (nodelet == "gyro_simulator")
+    return o.gyro;
+  if (nodelet == "ground_truth_tf")
+    return o.truth_tf;
+  if (nodelet == "command_player")
+    return e.commands.valid();
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "fleet_manager");
+  ros::NodeHandle pnh("~");
+  FleetOptions options;
+  std::vector<FleetEntry> fleet;
+  XmlRpc::XmlRpcValue vehicles, defaults;
+  std::string robot_description;
+  try
+  {
+    options = romeo::readFleetOptions(pnh);
+    if (!ros::param::get("/fleet/vehicles", vehicles))
+      throw romeo::ConfigError("/fleet/vehicles", "is missing: load a fleet file (fleet.launch fleet:=...)");
+    if (!ros::param::get("/fleet/defaults", defaults) || defaults.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+      throw romeo::ConfigError("/fleet/defaults", "is missing: fleet.launch loads it from config/");
+    if (!ros::param::get("/fleet/robot_description", robot_description))
+      throw romeo::ConfigError("/fleet/robot_description", "is missing");
+    fleet = romeo::parseFleet(vehicles, defaults);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_FATAL("fleet_manager: bad fleet, nothing started: %s", e.what());
+    return 1;
+  }
+
+  nodelet::Loader loader(pnh);  // this process is the manager: ~load_nodelet etc. for anyone else
+  const nodelet::M_string remap;
+  const nodelet::V_string no_argv;
+  std::vector<pid_t> children;
+  std::size_t loaded = 0, failed = 0;
+  for (const FleetEntry& e : fleet)
+  {
+    if (!wanted(options, e))
+      continue;
+    romeo::writeVehicleParams(e, options, defaults, robot_description);
+    const std::string ns = "/romeo" + std::to_string(e.vehicle.id);
+    for (const auto& n : romeo::vehicleNodelets())
+    {
+      if (!enabled(options, e, n.first))
+        continue;
+      if (loader.load(ns + "/" + n.first, n.second, remap, no_argv))
+        ++loaded;
+      else
+        ++failed;
+    }
+    if (options.robot_state_publisher)
+      children.push_back(spawn({ "rosrun", "robot_state_publisher", "robot_state_publisher", "__ns:=" + ns,
+                                 "__name:=robot_state_publisher", "_tf_prefix:=" + ns.substr(1),
+                                 "_publish_frequency:=20.0" }));
+  }
+  if (options.world_markers)
+  {
+    ros::param::set("/world_markers/world", options.world);
+    loaded += loader.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
+  }
+  bool sim_time = false;
+  ros::param::get("/use_sim_time", sim_time);
+  if (sim_time)
+    loaded += loader.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
+  ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers", loaded, failed,
+           children.size());
+
+  ros::spin();
+  stopChildren(children);
+  return 0;
+}
