@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
   std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros urdf std_srvs rosgraph_msgs)
+  tf2 tf2_ros urdf std_srvs rosgraph_msgs tf2_msgs topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)

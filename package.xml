@@ -28,6 +28,8 @@
   <depend>urdf</depend>
   <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>tf2_msgs</depend>
+  <depend>topic_tools</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>geographiclib</depend>

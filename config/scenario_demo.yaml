@@ -1,5 +1,5 @@
 # romeo/CommandPlayer scenario: `roslaunch romeo sim.launch scenario:=$(rospack find romeo)/config/scenario_demo.yaml`.
-# commands: [t (s of simulated time), speed (m/s), curvature (1/m)], each in force until the next; the
+# commands: [t (s after the simulation starts), speed (m/s), curvature (1/m)], each in force until the next; the
 # last entry ends the script (the watchdog then stops the vehicle if nothing else commands it).
 rate: 10.0    # Hz: commands emitted per second (keep 1/rate below cmd_timeout)
 lead: 0.5     # s: each command is published this long before its stamp, and applied at its stamp

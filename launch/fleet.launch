@@ -17,14 +17,16 @@
   <arg name="use_sim_time" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="autostart" default="true"/>
+  <arg name="clock_period" default="0.05"/>      <!-- s of simulated time between /clock messages: many nodes listen -->
   <arg name="ids" default="[]"/>                 <!-- only these robot ids (a YAML list), to split a fleet -->
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
+  <arg name="params" default="true"/>            <!-- false: the fleet parameters are already loaded (second manager) -->
 
-  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param if="$(arg params)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
-  <group ns="fleet">
+  <group if="$(arg params)" ns="fleet">
     <rosparam file="$(arg fleet)" command="load"/>
     <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
     <group ns="defaults">
@@ -54,5 +56,6 @@
     <rosparam param="ids" subst_value="true">$(arg ids)</rosparam>
     <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>
+    <param if="$(arg use_sim_time)" name="sim_clock/clock_period" type="double" value="$(arg clock_period)"/>
   </node>
 </launch>

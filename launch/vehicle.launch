@@ -77,7 +77,8 @@
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="tf_prefix" value="$(arg ns)"/>
-      <param name="publish_frequency" value="20.0"/>
+      <!-- Above the joint_states rate, so that it never drops one (it throttles by ROS time). -->
+      <param name="publish_frequency" value="100.0"/>
     </node>
   </group>
 </launch>

@@ -126,7 +126,7 @@ int main(int argc, char** argv)
     if (options.robot_state_publisher)
       children.push_back(spawn({ "rosrun", "robot_state_publisher", "robot_state_publisher", "__ns:=" + ns,
                                  "__name:=robot_state_publisher", "_tf_prefix:=" + ns.substr(1),
-                                 "_publish_frequency:=20.0" }));
+                                 "_publish_frequency:=100.0" }));
   }
   if (options.world_markers)
   {

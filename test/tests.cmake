@@ -65,12 +65,20 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart)
+          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart
+          fleet_see_each_other bad_fleet determinism sim_time two_managers)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
+target_compile_definitions(test_bad_fleet PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
+target_compile_definitions(test_determinism PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
+add_dependencies(test_determinism fleet_manager)
+target_compile_definitions(test_two_managers PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
+add_dependencies(test_two_managers fleet_manager)
+add_dependencies(test_fleet_see_each_other fleet_manager)
+add_dependencies(test_bad_fleet fleet_manager)
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5

@@ -135,6 +135,20 @@ void StepBarrier::setTime(double t)
   time_ = t;
 }
 
+void StepBarrier::start(double t0)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  time_ = t0;
+  for (auto& kv : members_)
+  {
+    Member& m = kv.second;
+    m.progress = std::max(m.progress, t0);
+    if (m.role == Role::Periodic)
+      m.next_k = std::max(m.next_k, static_cast<std::int64_t>(std::ceil(t0 / m.period - 1e-9)));
+  }
+  recountLocked();
+}
+
 double StepBarrier::time() const
 {
   std::lock_guard<std::mutex> lock(mutex_);

@@ -55,10 +55,17 @@ void CommandPlayer::onTruth(const TruthState& truth)
 {
   if (script_.finished())
     return;
-  for (const ScriptedCommand& c : script_.due(truth.stamp))
+  if (!started_)
+  {
+    // Script times count from the start of the simulation (the first step seen), not from ROS time zero,
+    // which is the Unix epoch on wall time.
+    start_ = truth.time;
+    started_ = true;
+  }
+  for (const ScriptedCommand& c : script_.due((truth.time - start_).toSec()))
   {
     DriveCommand::Ptr cmd(new DriveCommand);
-    cmd->header.stamp.fromSec(c.t);
+    cmd->header.stamp = start_ + ros::Duration(c.t);
     cmd->speed = c.speed;
     cmd->curvature = c.curvature;
     cmd_pub_.publish(cmd);

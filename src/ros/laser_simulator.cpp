@@ -45,7 +45,7 @@ LaserSimulator::LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config,
   , mount_(mount)
   , scanner_(config.laser, config.seed)
   , clock_(config.laser.rate_hz)
-  , scan_pub_(nh.advertise<sensor_msgs::LaserScan>("scan", 5))
+  , scan_pub_(nh.advertise<sensor_msgs::LaserScan>("scan", 20))
   , feed_(nh, log_name, config.robot_id, 1.0 / config.laser.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }

@@ -5,8 +5,6 @@
 #include <cstdint>
 #include <functional>
 
-#include <boost/make_shared.hpp>
-#include <ros/callback_queue_interface.h>
 
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/JointState.h>
@@ -15,27 +13,13 @@
 #include "romeo/DcxState.h"
 #include "romeo/core/fleet_registry.h"
 #include "romeo/core/kinematics.h"
+#include "romeo/ros/queue_call.h"
 #include "romeo/ros/sensor_seed.h"
 
 namespace romeo
 {
 namespace
 {
-// A step handed to the nodelet's own queue by the in-process clock.
-class FunctionCallback : public ros::CallbackInterface
-{
-public:
-  explicit FunctionCallback(std::function<void()> fn) : fn_(std::move(fn)) {}
-  CallResult call() override
-  {
-    fn_();
-    return Success;
-  }
-
-private:
-  std::function<void()> fn_;
-};
-
 // Commands stamped further ahead than this are refused: a clock that far off is a fault, not a plan.
 constexpr double kMaxScheduleAhead = 10.0;  // s
 constexpr std::size_t kMaxScheduled = 1000;
@@ -88,9 +72,11 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   // The start pose, at the current time, so that sensors due before the first step have a truth.
   const StepBarrier& barrier = StepBarrier::instance();
   postTruth(barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now());
-  dcx_pub_ = nh.advertise<DcxState>("dcx", 10);
-  truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
-  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  // Outgoing queues hold about a second: a subscriber in another process that stalls briefly while the
+  // simulation runs faster than real time must not lose messages.
+  dcx_pub_ = nh.advertise<DcxState>("dcx", 50);
+  truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 200);
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
   cmd_sub_ = nh.subscribe("cmd", 100, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
   // On its own (wall time, or a clock from another process) the model follows a ROS timer; with a
   // romeo/SimClock in this manager, the clock hands every tick to this nodelet's queue instead, so that
@@ -99,14 +85,13 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   queue_ = nh.getCallbackQueue();
   barrier_.onTick([this](double t) {
     const ros::Time stamp(t);
-    queue_->addCallback(boost::make_shared<FunctionCallback>([this, stamp] {
-                          // The ROS timer is not needed any more; left running, every timer of the
-                          // manager would be re-sorted at each /clock message.
-                          if (timer_.isValid())
-                            timer_.stop();
-                          step(stamp);
-                        }),
-                        reinterpret_cast<std::uint64_t>(this));
+    queueCall(queue_, reinterpret_cast<std::uint64_t>(this), [this, stamp] {
+      // The ROS timer is not needed any more; left running, every timer of the manager would be
+      // re-sorted at each /clock message.
+      if (timer_.isValid())
+        timer_.stop();
+      step(stamp);
+    });
   });
 }
 

@@ -16,9 +16,9 @@ void SimClockConfig::validate() const
 {
   requireInRange("real_time_factor", real_time_factor, 0.0, 1e6);
   requireInRange("step", step, 1e-4, 1.0);
-  requireNonNegative("start_time", start_time);
+  requirePositive("start_time", start_time);
   requireNonNegative("lag", lag);
-  requireInRange("publish_rate", publish_rate, 1.0, 1e6);
+  requireInRange("clock_period", clock_period, 0.0, 10.0);
   if (wait_for < 0)
     throw ConfigError("wait_for", "must be >= 0");
 }
@@ -32,7 +32,7 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "lag", c.lag);
   readParam(pnh, "wait_for", c.wait_for);
   readParam(pnh, "autostart", c.autostart);
-  readParam(pnh, "publish_rate", c.publish_rate);
+  readParam(pnh, "clock_period", c.clock_period);
   c.validate();
   return c;
 }
@@ -40,7 +40,8 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
 SimClock::SimClock(ros::NodeHandle pnh, const SimClockConfig& config, const std::string& log_name)
   : config_(config), log_name_(log_name), started_(config.autostart)
 {
-  clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  // Latched: a node that starts while time is held (or between thinned ticks) learns the time at once.
+  clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
   start_srv_ = pnh.advertiseService("start", &SimClock::startCb, this);
   thread_ = std::thread(&SimClock::run, this);
 }
@@ -73,20 +74,17 @@ void SimClock::run()
   // Tick k is at start_time + k * step, computed from k (not accumulated) so that stamps are exact.
   std::int64_t k = 0;
   auto tickTime = [&](std::int64_t i) { return ros::Time(config_.start_time) + ros::Duration(config_.step * i); };
-  barrier.setTime(tickTime(0).toSec());
+  barrier.start(tickTime(0).toSec());
   publish(tickTime(0).toSec());
   while (!stop_ && (!started_ || barrier.size() < static_cast<std::size_t>(config_.wait_for)))
-  {
-    // Republish while holding so late subscribers learn the start time.
-    publish(tickTime(0).toSec());
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  barrier.start(tickTime(0).toSec());  // for the members that joined while time was held
   ROS_INFO("[%s] simulated time starts at %.3f s, step %.4f s, real_time_factor %g (%zu barrier members)",
            log_name_.c_str(), config_.start_time, config_.step, config_.real_time_factor, barrier.size());
   const auto wall_start = WallClock::now();
   auto last_warn = WallClock::now();
-  auto last_publish = WallClock::now();
-  const auto publish_period = std::chrono::duration<double>(1.0 / config_.publish_rate);
+  // /clock every `every` ticks, counted in simulated time so that the stream replays exactly.
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(config_.clock_period / config_.step));
   while (!stop_ && ros::ok())
   {
     const double t = tickTime(k).toSec();
@@ -107,13 +105,10 @@ void SimClock::run()
                                                      config_.step * k / config_.real_time_factor)));
     const double next = tickTime(k).toSec();
     barrier.setTime(next);
-    // Every node of the graph listens to /clock: faster than publish_rate it would cost more than the
-    // simulation itself (the steps go to this process's vehicles directly, below).
-    if (WallClock::now() - last_publish >= publish_period)
-    {
-      last_publish = WallClock::now();
+    // Every node of the graph listens to /clock: with many of them, a message every tick can cost more
+    // than the simulation itself (the steps go to this process's vehicles directly, below).
+    if (k % every == 0)
       publish(next);
-    }
     barrier.tick(next);
   }
 }

@@ -18,7 +18,7 @@ std::vector<ros::Publisher> advertiseRing(ros::NodeHandle& nh, int count)
 {
   std::vector<ros::Publisher> pubs;
   for (int i = 0; i < count; ++i)
-    pubs.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + std::to_string(i), 5));
+    pubs.push_back(nh.advertise<sensor_msgs::Range>("sonar/" + std::to_string(i), 20));
   return pubs;
 }
 

@@ -51,6 +51,8 @@ public:
   void report(int id, double t);
   /// The clock's current time (s); new participants start there.
   void setTime(double t);
+  /// The clock begins at t0 (s): members that joined earlier have nothing to do before it.
+  void start(double t0);
   /// The clock's current time (s), exact (the process's ROS time follows /clock, which may be thinned).
   double time() const;
 

@@ -1,6 +1,6 @@
-// Plays a scripted command sequence (parameter `commands`: a list of [t, speed, curvature]) onto `cmd`,
-// each command stamped with the time it takes effect and published `lead` seconds before it, timed by
-// the ground_truth stamps. Scenarios, benchmarks and the determinism test drive vehicles with it.
+// Plays a scripted command sequence (parameter `commands`: a list of [t, speed, curvature], t in seconds
+// after the first step the player sees) onto `cmd`, each command stamped with the time it takes effect
+// and published `lead` seconds before it, timed by the vehicle's true state. Scenarios, benchmarks and the determinism test drive vehicles with it.
 #ifndef ROMEO_ROS_COMMAND_PLAYER_H
 #define ROMEO_ROS_COMMAND_PLAYER_H
 
@@ -30,6 +30,8 @@ private:
 
   std::string log_name_;
   CommandScript script_;
+  bool started_ = false;
+  ros::Time start_;  ///< the first truth stamp: script time 0
   ros::Publisher cmd_pub_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };

@@ -20,12 +20,13 @@ struct SimClockConfig
 {
   double real_time_factor = 1.0;  ///< simulated seconds per wall second; 0 = as fast as possible
   double step = 0.01;             ///< s per tick: the vehicles' step_period
-  double start_time = 0.0;        ///< s, first published time
+  double start_time = 1.0;        ///< s, first published time; > 0, since ROS time 0 means "no time
+                                  ///< yet" and nodes such as robot_state_publisher wait for more
   double lag = 0.2;               ///< s a consumer may trail its producers
   int wait_for = 0;               ///< barrier participants to wait for before the first tick
   bool autostart = true;          ///< false: hold at start_time until ~start is called
-  double publish_rate = 200.0;    ///< Hz of wall time: /clock is published at most this often (every
-                                  ///< tick below it); the steps themselves are never thinned
+  double clock_period = 0.0;      ///< s of simulated time between /clock messages (0: every tick); the
+                                  ///< steps themselves are never thinned, only what the graph hears
 
   void validate() const;
 };

@@ -1,0 +1,41 @@
+<!-- One fleet split over two hosts, each running its own nodelet manager against one ROS master:
+       roslaunch romeo fleet_two_hosts.launch host_a:=robot-pc-1 host_b:=robot-pc-2 ids_a:="[11, 12]" ids_b:="[13]"
+     Both hosts need the same checkout built in the same place (the env-loader below is the workspace's
+     .ws/devel/env.sh; Debian has no /opt/ros/<distro>/env.sh), passwordless ssh from the launching host,
+     and ROS_IP/ROS_HOSTNAME set so that they reach each other. Topics and frames are exactly those of
+     fleet.launch with one manager. Limits: vehicles see each other only within one manager (the registry
+     of bodies is per process), and the lockstep simulated clock (use_sim_time) steps only its own
+     manager, so run a split fleet on wall time or at a real_time_factor both hosts keep up with.
+     With both hosts `localhost` (the defaults) it runs two managers on this machine (tested). -->
+<launch>
+  <arg name="fleet" default="$(find romeo)/config/fleet.yaml"/>
+  <arg name="host_a" default="localhost"/>
+  <arg name="host_b" default="localhost"/>
+  <arg name="ids_a" default="[1, 2]"/>
+  <arg name="ids_b" default="[3]"/>
+  <arg name="env_loader" default="$(find romeo)/.ws/devel/env.sh"/>
+  <arg name="world" default="$(find romeo)/maps/campus.bt"/>
+  <arg name="seed" default="0"/>
+
+  <machine name="host_a" address="$(arg host_a)" env-loader="$(arg env_loader)"/>
+  <machine name="host_b" address="$(arg host_b)" env-loader="$(arg env_loader)"/>
+
+  <include file="$(find romeo)/launch/fleet.launch">
+    <arg name="fleet" value="$(arg fleet)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="manager" value="fleet_manager_a"/>
+    <arg name="machine" value="host_a"/>
+    <arg name="ids" value="$(arg ids_a)"/>
+  </include>
+  <include file="$(find romeo)/launch/fleet.launch">
+    <arg name="fleet" value="$(arg fleet)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="manager" value="fleet_manager_b"/>
+    <arg name="machine" value="host_b"/>
+    <arg name="ids" value="$(arg ids_b)"/>
+    <arg name="params" value="false"/>
+    <arg name="world_markers" value="false"/>
+  </include>
+</launch>
