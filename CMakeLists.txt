@@ -66,6 +66,8 @@ add_library(romeo_core
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
   src/core/sample_clock.cpp
+  # display and teleop support
+  src/core/path_buffer.cpp
   # device protocols
   src/core/dcx_link.cpp
   src/core/dcx_protocol.cpp
@@ -94,6 +96,7 @@ add_library(romeo_ros
   src/ros/laser_simulator.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
+  src/ros/path_recorder.cpp
   src/ros/sensor_seed.cpp
   src/ros/sonar_simulator.cpp
   src/ros/truth_state.cpp
@@ -113,6 +116,7 @@ add_library(romeo_nodelets
   src/nodelets/laser_simulator_nodelet.cpp
   src/nodelets/motion_simulator_nodelet.cpp
   src/nodelets/odometry_nodelet.cpp
+  src/nodelets/path_recorder_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
   src/nodelets/world_markers_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)

@@ -18,6 +18,9 @@
     <class name="romeo/GroundTruthTf" type="romeo::GroundTruthTfNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulation only: map -> odom from ground_truth and odom, so rviz shows the true pose.</description>
     </class>
+    <class name="romeo/PathRecorder" type="romeo::PathRecorderNodelet" base_class_type="nodelet::Nodelet">
+      <description>Display support: the true pose, the odometry and the GPS fixes as bounded nav_msgs/Path tracks.</description>
+    </class>
     <class name="romeo/GpsSimulator" type="romeo::GpsSimulatorNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulated GNSS receiver driven by ground_truth: gps/fix (NavSatFix) and gps/vel.</description>
     </class>

@@ -15,6 +15,7 @@
   <arg name="world_markers" default="true"/>    <!-- latched /world_markers for rviz (simulation only) -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="paths" default="true"/>            <!-- path/ground_truth, path/odom, path/gps for rviz (display only) -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -35,6 +36,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="laser" value="$(arg laser)"/>
     <arg name="sonar" value="$(arg sonar)"/>
+    <arg name="paths" value="$(arg paths)"/>
     <arg name="ns" value="$(arg ns)"/>
   </include>
 

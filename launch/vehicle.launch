@@ -15,6 +15,7 @@
   <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap .bt/.ot, shared per manager -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="paths" default="true"/>            <!-- display support: path/ground_truth, path/odom, path/gps for rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <group ns="$(arg ns)">
@@ -65,6 +66,14 @@
 
     <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
           args="load romeo/GroundTruthTf $(arg manager)" output="screen"/>
+
+    <!-- Display support (simulation and display only): the datum of the GPS path is the GPS's own,
+         so config/gps.yaml is loaded here too (the recorder reads only its datum_* keys). -->
+    <node if="$(arg paths)" pkg="nodelet" type="nodelet" name="path_recorder"
+          args="load romeo/PathRecorder $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/gps.yaml" command="load"/>
+      <rosparam file="$(find romeo)/config/paths.yaml" command="load"/>
+    </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="tf_prefix" value="$(arg ns)"/>

@@ -49,6 +49,12 @@ target_link_libraries(romeo_world_tests romeo_core gtest_main Threads::Threads)
 target_compile_options(romeo_world_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_world_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
 
+# Display support: the path buffer behind nav_msgs/Path.
+catkin_add_gtest(romeo_display_tests
+  test/core/test_path_buffer.cpp)
+target_link_libraries(romeo_display_tests romeo_core gtest_main)
+target_compile_options(romeo_display_tests PRIVATE ${ROMEO_WARNINGS})
+
 catkin_add_gtest(romeo_map_tool_tests
   test/core/test_occupancy_io.cpp
   test/core/test_scene_yaml.cpp)
@@ -64,7 +70,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart)
+          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -75,7 +81,8 @@ target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARG
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
              sonar/0:10:0.5 sonar/1:10:0.5 sonar/2:10:0.5 sonar/3:10:0.5
              sonar/4:10:0.5 sonar/5:10:0.5 sonar/6:10:0.5 sonar/7:10:0.5
-             gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5)
+             gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5
+             path/ground_truth:2:0.3 path/odom:2:0.3 path/gps:2:0.3)
   string(REPLACE ":" ";" spec ${spec})
   list(GET spec 0 topic)
   list(GET spec 1 hz)
@@ -86,6 +93,7 @@ foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
 endforeach()
 
 # --- ROS-layer helpers that need no master ---
-catkin_add_gtest(romeo_ros_unit_tests test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_path_messages.cpp test/ros/test_sensor_messages.cpp
+                 test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
