@@ -68,6 +68,7 @@ add_library(romeo_core
   src/core/sample_clock.cpp
   # display and teleop support
   src/core/path_buffer.cpp
+  src/core/teleop_keys.cpp
   # device protocols
   src/core/dcx_link.cpp
   src/core/dcx_protocol.cpp
@@ -99,6 +100,7 @@ add_library(romeo_ros
   src/ros/path_recorder.cpp
   src/ros/sensor_seed.cpp
   src/ros/sonar_simulator.cpp
+  src/ros/teleop.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp
@@ -127,6 +129,11 @@ add_executable(ham_simulator src/ham_simulator.cpp)
 target_link_libraries(ham_simulator romeo_core)
 target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
 
+# Keyboard teleop (`rosrun romeo teleop`): the terminal handling lives with the program, not in a library.
+add_executable(teleop src/teleop/teleop.cpp src/teleop/raw_terminal.cpp)
+target_link_libraries(teleop romeo_ros)
+target_compile_options(teleop PRIVATE ${ROMEO_WARNINGS})
+
 # Map tools (`rosrun romeo scene_to_bt|occupancy_to_bt`) and the caster benchmark: YAML and images are
 # read here, never in romeo_core.
 add_library(romeo_map_input STATIC
@@ -152,7 +159,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator scene_to_bt occupancy_to_bt caster_benchmark
+install(TARGETS ham_simulator teleop scene_to_bt occupancy_to_bt caster_benchmark
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -49,9 +49,10 @@ target_link_libraries(romeo_world_tests romeo_core gtest_main Threads::Threads)
 target_compile_options(romeo_world_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_world_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
 
-# Display support: the path buffer behind nav_msgs/Path.
+# Display and teleop support: the path buffer behind nav_msgs/Path, the teleop's keys and limits.
 catkin_add_gtest(romeo_display_tests
-  test/core/test_path_buffer.cpp)
+  test/core/test_path_buffer.cpp
+  test/core/test_teleop_keys.cpp)
 target_link_libraries(romeo_display_tests romeo_core gtest_main)
 target_compile_options(romeo_display_tests PRIVATE ${ROMEO_WARNINGS})
 
@@ -70,12 +71,16 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder)
+          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
+# The teleop runs on the slave side of a pseudo-terminal (forkpty: libutil).
+target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop>")
+target_link_libraries(test_teleop util)
+add_dependencies(test_teleop teleop)
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
@@ -97,3 +102,4 @@ catkin_add_gtest(romeo_ros_unit_tests test/ros/test_path_messages.cpp test/ros/t
                  test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
+
