@@ -33,11 +33,13 @@
   <build_depend>libpng-dev</build_depend>
 
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rviz</exec_depend>              <!-- sim.launch rviz:=true, robot_rviz -->
   <depend>roslaunch</depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rospy</test_depend>             <!-- scripts/screenshot_check -->
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -12,10 +12,12 @@
   <arg name="use_gyro" default="true"/>         <!-- odometry heading from the gyro -->
   <arg name="truth_tf" default="true"/>
   <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap world (.bt or .ot) -->
-  <arg name="world_markers" default="true"/>    <!-- latched /world_markers for rviz (simulation only) -->
+  <arg name="world_markers" default="true"/>    <!-- latched world_markers for rviz (simulation only) -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
   <arg name="paths" default="true"/>            <!-- path/ground_truth, path/odom, path/gps for rviz (display only) -->
+  <arg name="rviz" default="false"/>            <!-- open rviz on this vehicle (sim.launch is headless by default) -->
+  <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -40,8 +42,15 @@
     <arg name="ns" value="$(arg ns)"/>
   </include>
 
-  <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
-        args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">
+  <!-- In the vehicle's namespace, like everything of this launch: a nodelet publishes in its manager's
+       namespace anyway (/romeo<id>/world_markers), and a second sim.launch for another robot_id must
+       not replace this loader by name. -->
+  <node if="$(arg world_markers)" ns="$(arg ns)" pkg="nodelet" type="nodelet" name="world_markers"
+        args="load romeo/WorldMarkers manager" output="screen">
     <param name="world" value="$(arg world)"/>
   </node>
+
+  <!-- rviz cannot template a namespace: robot_rviz rewrites the config's romeo1 names to romeo<id>. -->
+  <node if="$(arg rviz)" ns="$(arg ns)" pkg="romeo" type="robot_rviz" name="rviz"
+        args="$(arg robot_id) $(arg rviz_config)"/>
 </launch>

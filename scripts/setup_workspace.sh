@@ -18,6 +18,9 @@ ROMEO_DEBS=(
   liburdf-dev ros-robot-state-publisher liburdfdom-tools
   liboctomap-dev octomap-tools libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libpng-dev
   librostest-dev python3-rostest libgtest-dev libgmock-dev rosbash
+  # rviz and its screenshot check (scripts/screenshot_check): Xvfb, software OpenGL, ImageMagick;
+  # rospy and PyYAML drive the check.
+  rviz xvfb xauth libgl1-mesa-dri imagemagick python3-rospy python3-yaml
 )
 
 romeo_install_debs() {

@@ -103,3 +103,14 @@ catkin_add_gtest(romeo_ros_unit_tests test/ros/test_path_messages.cpp test/ros/t
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
 
+# --- the rviz view, screenshot-checked under Xvfb (scripts/screenshot_check; the suite installs xvfb,
+# imagemagick and rviz, and the check fails loudly without them rather than being skipped) ---
+set(_shots ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
+catkin_run_tests_target(screenshot rviz_view screenshot-rviz_view.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --output ${_shots}/rviz.png --junit ${_shots}/screenshot-rviz_view.xml"
+  DEPENDENCIES romeo_nodelets)
+# The same check against the config without its LaserScan display must fail on the laser, and only on
+# it; robot 3, so that the world and the car also prove robot_rviz's romeo1 -> romeo3 rewrite.
+catkin_run_tests_target(screenshot rviz_without_laser screenshot-rviz_without_laser.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --robot-id 3 --without-display rviz/LaserScan --expect-missing laser --output ${_shots}/rviz_without_laser.png --junit ${_shots}/screenshot-rviz_without_laser.xml"
+  DEPENDENCIES romeo_nodelets)

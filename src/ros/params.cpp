@@ -57,6 +57,11 @@ void readParam(const ros::NodeHandle& nh, const std::string& name, std::string& 
   readTyped(nh, name, value, "string");
 }
 
+void readParam(const ros::NodeHandle& nh, const std::string& name, std::vector<double>& value)
+{
+  readTyped(nh, name, value, "list of numbers");
+}
+
 void readSeed(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value)
 {
   int seed = static_cast<int>(value);

@@ -28,6 +28,16 @@ std_msgs::ColorRGBA heightColor(double z, double z_min, double z_max)
   c.b = static_cast<float>(rgb[seg][2] + f * (rgb[seg + 1][2] - rgb[seg][2]));
   return c;
 }
+
+std_msgs::ColorRGBA flatColor(const std::vector<double>& rgb)
+{
+  std_msgs::ColorRGBA c;
+  c.r = static_cast<float>(rgb[0]);
+  c.g = static_cast<float>(rgb[1]);
+  c.b = static_cast<float>(rgb[2]);
+  c.a = 1.0f;
+  return c;
+}
 }  // namespace
 
 WorldMarkersConfig readWorldMarkersConfig(const ros::NodeHandle& pnh)
@@ -37,6 +47,11 @@ WorldMarkersConfig readWorldMarkersConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "color_z_min", c.color_z_min);
   readParam(pnh, "color_z_max", c.color_z_max);
   readParam(pnh, "frame_id", c.frame_id);
+  readParam(pnh, "ground_color", c.ground_color);
+  if (!c.ground_color.empty() && c.ground_color.size() != 3)
+    throw ConfigError("ground_color", "must be [r, g, b] (each 0..1) or []");
+  for (double v : c.ground_color)
+    requireInRange("ground_color", v, 0.0, 1.0);
   if (c.max_cubes < 1)
     throw ConfigError("max_cubes", "must be >= 1");
   requireFinite("color_z_min", c.color_z_min);
@@ -75,7 +90,9 @@ WorldMarkers::WorldMarkers(ros::NodeHandle nh, const WorldMarkersConfig& config,
       p.y = c.y();
       p.z = c.z();
       m.points.push_back(p);
-      m.colors.push_back(heightColor(c.z(), config.color_z_min, config.color_z_max));
+      m.colors.push_back(c.z() < config.color_z_min && !config.ground_color.empty()
+                             ? flatColor(config.ground_color)
+                             : heightColor(c.z(), config.color_z_min, config.color_z_max));
     }
     total += m.points.size();
     array->markers.push_back(std::move(m));

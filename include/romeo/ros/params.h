@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <ros/names.h>
 #include <ros/node_handle.h>
@@ -17,6 +18,8 @@ void readParam(const ros::NodeHandle& nh, const std::string& name, double& value
 void readParam(const ros::NodeHandle& nh, const std::string& name, int& value);
 void readParam(const ros::NodeHandle& nh, const std::string& name, bool& value);
 void readParam(const ros::NodeHandle& nh, const std::string& name, std::string& value);
+/// A list of numbers (ints are accepted as doubles).
+void readParam(const ros::NodeHandle& nh, const std::string& name, std::vector<double>& value);
 /// Seeds are non-negative integers on the parameter server (XmlRpc has 32-bit ints only).
 void readSeed(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value);
 

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <ros/ros.h>
 
@@ -20,6 +21,9 @@ struct WorldMarkersConfig
   int max_cubes = 300000;       ///< decimate above this many cubes (rviz stays responsive)
   double color_z_min = 0.0;     ///< m: colour ramp from blue at color_z_min...
   double color_z_max = 8.0;     ///< ...to red at color_z_max
+  /// RGB (each 0..1) of cubes centred below color_z_min (the ground), so that the ramp shows what
+  /// stands on it; empty: the ramp's blue, as everything else below color_z_min.
+  std::vector<double> ground_color = { 0.22, 0.23, 0.25 };
   std::string frame_id = "map";
 };
 
