@@ -70,6 +70,9 @@ add_library(romeo_core
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
   src/core/sample_clock.cpp
+  # display and teleop support
+  src/core/path_buffer.cpp
+  src/core/teleop_keys.cpp
   # device protocols
   src/core/dcx_link.cpp
   src/core/dcx_protocol.cpp
@@ -100,10 +103,12 @@ add_library(romeo_ros
   src/ros/laser_simulator.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
+  src/ros/path_recorder.cpp
   src/ros/sensor_seed.cpp
   src/ros/sim_clock.cpp
   src/ros/sonar_simulator.cpp
   src/ros/truth_feed.cpp
+  src/ros/teleop.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp
@@ -123,6 +128,7 @@ add_library(romeo_nodelets
   src/nodelets/motion_simulator_nodelet.cpp
   src/nodelets/sim_clock_nodelet.cpp
   src/nodelets/odometry_nodelet.cpp
+  src/nodelets/path_recorder_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
   src/nodelets/world_markers_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
@@ -136,6 +142,11 @@ target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
 add_executable(fleet_manager src/fleet_manager.cpp)
 target_link_libraries(fleet_manager romeo_ros)
 target_compile_options(fleet_manager PRIVATE ${ROMEO_WARNINGS})
+
+# Keyboard teleop (`rosrun romeo teleop`): the terminal handling lives with the program, not in a library.
+add_executable(teleop src/teleop/teleop.cpp src/teleop/raw_terminal.cpp)
+target_link_libraries(teleop romeo_ros)
+target_compile_options(teleop PRIVATE ${ROMEO_WARNINGS})
 
 # Map tools (`rosrun romeo scene_to_bt|occupancy_to_bt`) and the caster benchmark: YAML and images are
 # read here, never in romeo_core.
@@ -162,10 +173,11 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager scene_to_bt occupancy_to_bt caster_benchmark
+install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch urdf maps config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/robot_rviz DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

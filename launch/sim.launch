@@ -12,13 +12,16 @@
   <arg name="use_gyro" default="true"/>         <!-- odometry heading from the gyro -->
   <arg name="truth_tf" default="true"/>
   <arg name="world" default="$(find romeo)/maps/campus.bt"/>  <!-- OctoMap world (.bt or .ot) -->
-  <arg name="world_markers" default="true"/>    <!-- latched /world_markers for rviz (simulation only) -->
+  <arg name="world_markers" default="true"/>    <!-- latched world_markers for rviz (simulation only) -->
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
   <arg name="scenario" default=""/>             <!-- scripted commands (romeo/CommandPlayer), e.g. config/scenario_demo.yaml -->
   <arg name="use_sim_time" default="false"/>    <!-- true: simulated time from romeo/SimClock on /clock -->
   <arg name="real_time_factor" default="1.0"/>  <!-- with use_sim_time: 1 real time, 10 ten times faster, 0 flat out -->
   <arg name="autostart" default="true"/>        <!-- with use_sim_time: false holds time until sim_clock/start is called -->
+  <arg name="paths" default="true"/>            <!-- path/ground_truth, path/odom, path/gps for rviz (display only) -->
+  <arg name="rviz" default="false"/>            <!-- open rviz on this vehicle (sim.launch is headless by default) -->
+  <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <!-- Before any node starts, so that every node picks it up. -->
@@ -43,6 +46,7 @@
     <arg name="laser" value="$(arg laser)"/>
     <arg name="sonar" value="$(arg sonar)"/>
     <arg name="scenario" value="$(arg scenario)"/>
+    <arg name="paths" value="$(arg paths)"/>
     <arg name="ns" value="$(arg ns)"/>
   </include>
 
@@ -55,8 +59,15 @@
                                                 + int(scenario != ''))"/>
   </node>
 
-  <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
-        args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">
+  <!-- In the vehicle's namespace, like everything of this launch: a nodelet publishes in its manager's
+       namespace anyway (/romeo<id>/world_markers), and a second sim.launch for another robot_id must
+       not replace this loader by name. -->
+  <node if="$(arg world_markers)" ns="$(arg ns)" pkg="nodelet" type="nodelet" name="world_markers"
+        args="load romeo/WorldMarkers manager" output="screen">
     <param name="world" value="$(arg world)"/>
   </node>
+
+  <!-- rviz cannot template a namespace: robot_rviz rewrites the config's romeo1 names to romeo<id>. -->
+  <node if="$(arg rviz)" ns="$(arg ns)" pkg="romeo" type="robot_rviz" name="rviz"
+        args="$(arg robot_id) $(arg rviz_config)"/>
 </launch>

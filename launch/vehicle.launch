@@ -16,6 +16,7 @@
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
   <arg name="scenario" default=""/>             <!-- YAML with `commands: [[t, speed, curvature], ...]` to play onto cmd -->
+  <arg name="paths" default="true"/>            <!-- display support: path/ground_truth, path/odom, path/gps for rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <group ns="$(arg ns)">
@@ -73,6 +74,14 @@
           args="load romeo/CommandPlayer $(arg manager)" output="screen">
       <rosparam file="$(arg scenario)" command="load"/>
       <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
+
+    <!-- Display support (simulation and display only): the datum of the GPS path is the GPS's own,
+         so config/gps.yaml is loaded here too (the recorder reads only its datum_* keys). -->
+    <node if="$(arg paths)" pkg="nodelet" type="nodelet" name="path_recorder"
+          args="load romeo/PathRecorder $(arg manager)" output="screen">
+      <rosparam file="$(find romeo)/config/gps.yaml" command="load"/>
+      <rosparam file="$(find romeo)/config/paths.yaml" command="load"/>
     </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -50,6 +50,13 @@ target_link_libraries(romeo_world_tests romeo_core gtest_main Threads::Threads)
 target_compile_options(romeo_world_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_world_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
 
+# Display and teleop support: the path buffer behind nav_msgs/Path, the teleop's keys and limits.
+catkin_add_gtest(romeo_display_tests
+  test/core/test_path_buffer.cpp
+  test/core/test_teleop_keys.cpp)
+target_link_libraries(romeo_display_tests romeo_core gtest_main)
+target_compile_options(romeo_display_tests PRIVATE ${ROMEO_WARNINGS})
+
 catkin_add_gtest(romeo_map_tool_tests
   test/core/test_occupancy_io.cpp
   test/core/test_scene_yaml.cpp)
@@ -65,7 +72,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart
+          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
@@ -79,12 +86,17 @@ target_compile_definitions(test_two_managers PRIVATE ROMEO_TEST_DATA="${PROJECT_
 add_dependencies(test_two_managers fleet_manager)
 add_dependencies(test_fleet_see_each_other fleet_manager)
 add_dependencies(test_bad_fleet fleet_manager)
+# The teleop runs on the slave side of a pseudo-terminal (forkpty: libutil).
+target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop>")
+target_link_libraries(test_teleop util)
+add_dependencies(test_teleop teleop)
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
              sonar/0:10:0.5 sonar/1:10:0.5 sonar/2:10:0.5 sonar/3:10:0.5
              sonar/4:10:0.5 sonar/5:10:0.5 sonar/6:10:0.5 sonar/7:10:0.5
-             gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5)
+             gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5
+             path/ground_truth:2:0.3 path/odom:2:0.3 path/gps:2:0.3)
   string(REPLACE ":" ";" spec ${spec})
   list(GET spec 0 topic)
   list(GET spec 1 hz)
@@ -95,6 +107,19 @@ foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
 endforeach()
 
 # --- ROS-layer helpers that need no master ---
-catkin_add_gtest(romeo_ros_unit_tests test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_path_messages.cpp test/ros/test_sensor_messages.cpp
+                 test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
+
+# --- the rviz view, screenshot-checked under Xvfb (scripts/screenshot_check; the suite installs xvfb,
+# imagemagick and rviz, and the check fails loudly without them rather than being skipped) ---
+set(_shots ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
+catkin_run_tests_target(screenshot rviz_view screenshot-rviz_view.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --output ${_shots}/rviz.png --junit ${_shots}/screenshot-rviz_view.xml"
+  DEPENDENCIES romeo_nodelets)
+# The same check against the config without its LaserScan display must fail on the laser, and only on
+# it; robot 3, so that the world and the car also prove robot_rviz's romeo1 -> romeo3 rewrite.
+catkin_run_tests_target(screenshot rviz_without_laser screenshot-rviz_without_laser.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --robot-id 3 --without-display rviz/LaserScan --expect-missing laser --output ${_shots}/rviz_without_laser.png --junit ${_shots}/screenshot-rviz_without_laser.xml"
+  DEPENDENCIES romeo_nodelets)
