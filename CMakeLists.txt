@@ -100,6 +100,7 @@ add_library(romeo_ros
   src/ros/ground_truth_tf.cpp
   src/ros/gyro_publisher.cpp
   src/ros/gyro_simulator.cpp
+  src/ros/joint_tf.cpp
   src/ros/laser_simulator.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
@@ -124,6 +125,7 @@ add_library(romeo_nodelets
   src/nodelets/gps_simulator_nodelet.cpp
   src/nodelets/ground_truth_tf_nodelet.cpp
   src/nodelets/gyro_simulator_nodelet.cpp
+  src/nodelets/joint_tf_nodelet.cpp
   src/nodelets/laser_simulator_nodelet.cpp
   src/nodelets/motion_simulator_nodelet.cpp
   src/nodelets/sim_clock_nodelet.cpp

@@ -18,6 +18,9 @@
     <class name="romeo/CommandPlayer" type="romeo::CommandPlayerNodelet" base_class_type="nodelet::Nodelet">
       <description>Plays a scripted [t, speed, curvature] sequence onto cmd, stamped ahead, timed by ground_truth.</description>
     </class>
+    <class name="romeo/JointTf" type="romeo::JointTfNodelet" base_class_type="nodelet::Nodelet">
+      <description>The URDF's link frames from joint_states (robot_state_publisher's job, inside the manager, for fleets).</description>
+    </class>
     <class name="romeo/SimClock" type="romeo::SimClockNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulated time: /clock at real_time_factor, in lockstep with the manager's vehicles.</description>
     </class>

@@ -13,7 +13,8 @@
   <arg name="gyro" default="true"/>
   <arg name="truth_tf" default="true"/>
   <arg name="world_markers" default="true"/>
-  <arg name="robot_state_publisher" default="true"/>
+  <arg name="robot_state_publisher" default="false"/>  <!-- true: a robot_state_publisher process per vehicle
+                                                        instead of romeo/JointTf in the manager -->
   <arg name="use_sim_time" default="false"/>
   <arg name="real_time_factor" default="1.0"/>
   <arg name="autostart" default="true"/>
@@ -38,6 +39,7 @@
       <rosparam ns="gyro_simulator" file="$(find romeo)/config/gyro.yaml" command="load"/>
       <rosparam ns="ground_truth_tf">{}</rosparam>
       <rosparam ns="command_player">{rate: 10.0, lead: 0.5}</rosparam>
+      <rosparam ns="joint_tf">{}</rosparam>
     </group>
   </group>
 

@@ -82,6 +82,7 @@
           args="load romeo/PathRecorder $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/gps.yaml" command="load"/>
       <rosparam file="$(find romeo)/config/paths.yaml" command="load"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
     </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

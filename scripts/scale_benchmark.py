@@ -125,7 +125,7 @@ def main():
     sizes = [int(s) for s in args.sizes.split(",")]
     print(f"romeo scale benchmark: {os.cpu_count()} CPUs; full sensor suite per vehicle (laser 361 beams "
           "10 Hz, 8 sonars 10 Hz, GPS 5 Hz, gyro 50 Hz, DCX + odometry 20 Hz, physics 100 Hz, "
-          "robot_state_publisher); CPU in % of one core, all processes of the launch")
+          "link frames); CPU in % of one core, all processes of the launch")
     print(f"{'vehicles':>8} {'requested':>10} {'achieved RTF':>13} {'CPU %':>7} {'memory MiB':>11}")
     port = 11611
     for n in sizes:
@@ -134,7 +134,7 @@ def main():
             port += 1
             r = subprocess.run([sys.executable, __file__, "--one", str(n), str(factor), str(args.duration),
                                 str(args.warmup), str(port)], capture_output=True, text=True)
-            line = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else "failed"
+            line = r.stdout.rstrip().splitlines()[-1] if r.stdout.strip() else "failed"
             print(f"{n:>8} {('flat out' if factor == 0 else f'{factor:g}x'):>10} {line}", flush=True)
 
 

@@ -1,7 +1,8 @@
 // `fleet_manager`: the nodelet manager of a fleet (launched by fleet.launch). Checks the fleet before
 // anything starts (a bad entry: one FATAL line naming it, exit 1), then loads every vehicle's nodelets
-// into this process (one world, one lockstep barrier, one registry of bodies), a robot_state_publisher
-// per vehicle, the world markers, and with use_sim_time the clock, last, so time starts once all are in.
+// into this process (one world, one lockstep barrier, one registry of bodies), the link frames
+// (romeo/JointTf, or a robot_state_publisher process each when asked), the world markers, and with
+// use_sim_time the clock, last, so time starts once all are in.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -73,6 +74,8 @@ bool enabled(const FleetOptions& o, const FleetEntry& e, const std::string& node
     return o.truth_tf;
   if (nodelet == "command_player")
     return e.commands.valid();
+  if (nodelet == "joint_tf")
+    return !o.robot_state_publisher;  // in the manager, unless robot_state_publisher processes are wanted
   return true;
 }
 

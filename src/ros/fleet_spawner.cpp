@@ -38,6 +38,7 @@ const std::vector<std::pair<std::string, std::string>>& vehicleNodelets()
     { "laser", "romeo/LaserSimulator" },       { "sonar", "romeo/SonarSimulator" },
     { "gps_simulator", "romeo/GpsSimulator" }, { "gyro_simulator", "romeo/GyroSimulator" },
     { "ground_truth_tf", "romeo/GroundTruthTf" }, { "command_player", "romeo/CommandPlayer" },
+    { "joint_tf", "romeo/JointTf" },
   };
   return nodelets;
 }

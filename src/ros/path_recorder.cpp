@@ -33,6 +33,7 @@ PathRecorderConfig readPathRecorderConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "datum_lon", c.datum.lon_deg);
   readParam(pnh, "datum_alt", c.datum.alt_m);
   readParam(pnh, "world_frame", c.world_frame);
+  readParam(pnh, "robot_id", c.robot_id);
   c.path.validate();
   requireNonNegative("gps_min_spacing", c.gps_min_spacing);
   c.datum.validate();
@@ -61,15 +62,14 @@ PathRecorder::PathRecorder(ros::NodeHandle nh, const PathRecorderConfig& config)
   , truth_(config.path)
   , odom_(config.path)
   , gps_(PathConfig{ config.path.max_poses, config.gps_min_spacing, config.path.publish_rate })
+  , truth_feed_(nh, "path_recorder", config.robot_id, 0.05, [this](const TruthState& t) { truthCb(t); })
 {
   gps_.frame_id = config.world_frame;
   truth_.pub = nh.advertise<nav_msgs::Path>("path/ground_truth", 1);
   odom_.pub = nh.advertise<nav_msgs::Path>("path/odom", 1);
   gps_.pub = nh.advertise<nav_msgs::Path>("path/gps", 1);
-  truth_sub_ = nh.subscribe("ground_truth", 20, &PathRecorder::truthCb, this);
   odom_sub_ = nh.subscribe("odom", 20, &PathRecorder::odomCb, this);
   fix_sub_ = nh.subscribe("gps/fix", 20, &PathRecorder::fixCb, this);
-  timer_ = nh.createTimer(ros::Duration(1.0 / config.path.publish_rate), &PathRecorder::publishCb, this);
 }
 
 void PathRecorder::add(Track& track, const std::string& frame_id, const ros::Time& stamp, PathPose pose)
@@ -83,11 +83,21 @@ void PathRecorder::add(Track& track, const std::string& frame_id, const ros::Tim
   }
   if (track.buffer.add(pose))
     track.newest = stamp;
+  // Each path is published when its own source passes the next publication time: timed by the data's
+  // stamps, not by a timer, so that a replayed run publishes the same paths.
+  if (stamp.toSec() >= track.next_publish)
+  {
+    publish(track);
+    track.next_publish = (std::floor(stamp.toSec() * config_.path.publish_rate + 1e-9) + 1.0) / config_.path.publish_rate;
+  }
 }
 
-void PathRecorder::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+void PathRecorder::truthCb(const TruthState& truth)
 {
-  add(truth_, msg->header.frame_id, msg->header.stamp, poseOf(*msg));
+  PathPose pose;
+  pose.position = truth.world_from_base.translation();
+  pose.orientation = Eigen::Quaterniond(truth.world_from_base.linear());
+  add(truth_, truth.frame_id.empty() ? config_.world_frame : truth.frame_id, truth.time, pose);
 }
 
 void PathRecorder::odomCb(const nav_msgs::Odometry::ConstPtr& msg)
@@ -103,13 +113,6 @@ void PathRecorder::fixCb(const sensor_msgs::NavSatFix::ConstPtr& msg)
   // Drawn on the ground: the vertical error (about twice the horizontal one) would hide the track.
   pose.position.z() = 0.0;
   add(gps_, config_.world_frame, msg->header.stamp, pose);
-}
-
-void PathRecorder::publishCb(const ros::TimerEvent&)
-{
-  publish(truth_);
-  publish(odom_);
-  publish(gps_);
 }
 
 void PathRecorder::publish(const Track& track) const

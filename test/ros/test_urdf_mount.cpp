@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "romeo/ros/joint_tf.h"
 #include "romeo/ros/urdf_mount.h"
 
 namespace
@@ -45,6 +46,27 @@ TEST(UrdfMount, BodyBoxEnclosesTheVehicle)
   EXPECT_NEAR(b.min.z(), 0.0, 1e-9);
   EXPECT_NEAR(b.max.y(), 0.7, 1e-9);
   EXPECT_NEAR(b.max.z(), 1.985, 1e-9);  // gps antenna on the roof
+}
+
+TEST(JointTf, JointsComposeToTheSameFramesAsTheMounts)
+{
+  const std::vector<romeo::UrdfJoint> joints = romeo::urdfJoints(shippedUrdf());
+  EXPECT_EQ(joints.size(), 18u);  // chassis, 4 wheels, 2 steering links, gps, gyro, laser, 8 sonars
+  int moving = 0;
+  for (const romeo::UrdfJoint& j : joints)
+  {
+    moving += j.moving;
+    if (!j.moving && j.parent == "base_link")
+      EXPECT_TRUE(j.transform(0.0).isApprox(romeo::mountFromUrdf(shippedUrdf(), "base_link", j.child), 1e-12)) << j.name;
+    if (j.name == "front_left_steering_joint")
+    {
+      // Steering 0.3 rad turns the wheel frame about z: its x axis points 0.3 rad to the left.
+      const Eigen::Vector3d x = j.transform(0.3).linear() * Eigen::Vector3d::UnitX();
+      EXPECT_NEAR(std::atan2(x.y(), x.x()), 0.3, 1e-12);
+      EXPECT_NEAR(j.transform(0.3).translation().x(), 1.65, 1e-12);
+    }
+  }
+  EXPECT_EQ(moving, 6);  // two steering joints, four wheels
 }
 
 TEST(UrdfMount, MissingLinksAndBadXmlAreNamed)

@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
 
+#include "romeo/ros/truth_feed.h"
 #include "romeo/core/geodesy.h"
 #include "romeo/core/path_buffer.h"
 
@@ -26,6 +27,7 @@ struct PathRecorderConfig
   double gps_min_spacing = 1.0;
   GeodeticDatum datum;      ///< WGS-84 origin of `map` (datum_lat, datum_lon in deg, datum_alt in m)
   std::string world_frame = "map";  ///< frame of the GPS path
+  int robot_id = 0;                 ///< the vehicle (its true pose when the in-process clock runs)
 };
 
 /// Reads max_poses, min_spacing, gps_min_spacing, publish_rate, datum_lat, datum_lon, datum_alt and
@@ -52,20 +54,20 @@ private:
     std::string frame_id;
     ros::Time newest;  ///< exact stamp of the newest pose (the buffer keeps seconds as doubles)
     ros::Publisher pub;
+    double next_publish = 0.0;  ///< s: published at the first sample at or after this time
   };
 
   void add(Track& track, const std::string& frame_id, const ros::Time& stamp, PathPose pose);
-  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void truthCb(const TruthState& truth);
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void fixCb(const sensor_msgs::NavSatFix::ConstPtr& msg);
-  void publishCb(const ros::TimerEvent&);
   void publish(const Track& track) const;
 
   PathRecorderConfig config_;
   EnuGeodesy geodesy_;
   Track truth_, odom_, gps_;
-  ros::Subscriber truth_sub_, odom_sub_, fix_sub_;
-  ros::Timer timer_;
+  ros::Subscriber odom_sub_, fix_sub_;
+  TruthFeed truth_feed_;  ///< last: it calls back as soon as it exists
 };
 
 }  // namespace romeo
