@@ -23,7 +23,8 @@
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
-  <arg name="params" default="true"/>            <!-- false: the fleet parameters are already loaded (second manager) -->
+  <arg name="params" default="true"/>
+  <arg name="rviz" default="false"/>             <!-- open rviz on the whole fleet (fleet_rviz builds its config) -->            <!-- false: the fleet parameters are already loaded (second manager) -->
 
   <param if="$(arg params)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -60,4 +61,6 @@
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/clock_period" type="double" value="$(arg clock_period)"/>
   </node>
+
+  <node if="$(arg rviz)" pkg="romeo" type="fleet_rviz" name="rviz" args="$(arg fleet)"/>
 </launch>
