@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
-  std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
   tf2 tf2_ros urdf)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES romeo_core romeo_ros
-  CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
+  CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
                  visualization_msgs tf2 tf2_ros urdf
   DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
@@ -77,7 +77,14 @@ add_library(romeo_core
   src/core/nmea_splitter.cpp
   src/core/sick_lms.cpp
   src/core/sick_lms_commands.cpp
-  src/core/sonar_line.cpp)
+  src/core/sonar_line.cpp
+  # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
+  src/core/backoff.cpp
+  src/core/emulated_port.cpp
+  src/core/paced_writer.cpp
+  src/core/pseudo_terminal.cpp
+  src/core/serial_port.cpp
+  src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
                                               ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES} ${GeographicLib_LIBRARIES} Threads::Threads)
@@ -86,6 +93,7 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
   src/ros/dead_reckoning.cpp
+  src/ros/emulated_line.cpp
   src/ros/gps_publisher.cpp
   src/ros/gps_simulator.cpp
   src/ros/ground_truth_tf.cpp
@@ -95,6 +103,7 @@ add_library(romeo_ros
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
   src/ros/sensor_seed.cpp
+  src/ros/serial_params.cpp
   src/ros/sonar_simulator.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp

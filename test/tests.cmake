@@ -34,6 +34,13 @@ target_compile_options(romeo_codec_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_codec_tests PRIVATE
   ROMEO_GARMIN_LOG="${PROJECT_SOURCE_DIR}/test/data/nmea/garmin17n.log")
 
+# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection (no master) ---
+catkin_add_gtest(romeo_serial_tests
+  test/core/test_emulated_port.cpp
+  test/core/test_paced_writer.cpp)
+target_link_libraries(romeo_serial_tests romeo_core gtest_main)
+target_compile_options(romeo_serial_tests PRIVATE ${ROMEO_WARNINGS})
+
 # --- every launch file parses ---
 roslaunch_add_file_check(launch)
 

@@ -1,0 +1,110 @@
+// The host side of one device's serial line, as every driver uses it: a thread that opens the port,
+// lets the device configure itself, hands every received byte to the device, and when the port is
+// missing, unplugged or silent, closes it and tries again with back-off, until stopped. ROS-free:
+// what happens is reported through a callback, and the ROS layer logs it.
+#ifndef ROMEO_CORE_SERIAL_SESSION_H
+#define ROMEO_CORE_SERIAL_SESSION_H
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "romeo/core/backoff.h"
+#include "romeo/core/serial_port.h"
+
+namespace romeo
+{
+
+/// Port settings of a driver; field names are the ROS parameter names.
+struct SerialSessionConfig
+{
+  std::string port;           ///< device path, e.g. /dev/ttyUSB0 or an emulator's /tmp/romeo1_gps
+  int baud = 9600;            ///< bit/s, 8N1
+  BackoffConfig backoff;      ///< `retry_initial`, `retry_max`, `retry_factor`
+  double data_timeout = 2.0;  ///< s without a byte before the line counts as dead and is reopened; 0 = never
+  double read_timeout = 0.05; ///< s per blocking read; the line is "idle" after this long without bytes
+
+  /// Throws ConfigError naming the first offending parameter.
+  void validate() const;
+};
+
+/// A stop request the device can check during a long configuration exchange.
+using StopFlag = std::atomic<bool>;
+
+/// What a driver plugs into a session. Every method runs on the session's thread.
+class SerialDevice
+{
+public:
+  virtual ~SerialDevice() = default;
+  /// Brings the device into its streaming state on a freshly opened port (mode commands, start-up
+  /// telegrams). Throws (SerialError, std::runtime_error) to close the port and retry later.
+  virtual void configure(SerialPort& port, const StopFlag& stop) = 0;
+  /// Bytes received, any chunking.
+  virtual void receive(const char* data, std::size_t size) = 0;
+  /// No byte for read_timeout: a frame in progress will not complete (SICK's idle()).
+  virtual void idle() {}
+  /// The port was closed: forget partial input.
+  virtual void reset() {}
+};
+
+/// What the session reports.
+enum class SessionEvent
+{
+  OpenFailed,       ///< the port cannot be opened (missing, busy, not a tty): retrying
+  ConfigureFailed,  ///< opened, but the device did not come up: retrying
+  Connected,        ///< configured; data flows
+  Lost,             ///< hang-up or I/O error on an open port: retrying
+  Silent,           ///< no byte for data_timeout: reopening
+};
+
+/// Runs one line on its own thread.
+class SerialSession
+{
+public:
+  /// message: complete, names the port, e.g. "port '/dev/ttyUSB0': cannot open (No such file or
+  /// directory); retrying in 0.5 s". retry_in: the back-off delay (s), 0 for Connected.
+  using Reporter = std::function<void(SessionEvent event, const std::string& message, double retry_in)>;
+
+  /// config must have passed validate(); device and reporter must outlive the session.
+  SerialSession(const SerialSessionConfig& config, SerialDevice& device, Reporter reporter);
+  /// Stops and joins the thread (within about one read timeout).
+  ~SerialSession();
+  SerialSession(const SerialSession&) = delete;
+  SerialSession& operator=(const SerialSession&) = delete;
+
+  void start();
+  void stop();
+  /// Writes to the device from any thread; false (nothing written) while not connected or on error.
+  bool write(const std::string& bytes);
+  bool connected() const { return connected_.load(); }
+  /// Successful connections so far.
+  std::uint64_t connections() const { return connections_.load(); }
+
+private:
+  void run();
+  double session(Backoff& backoff);
+  /// Waits s seconds unless stopped; false if stopped.
+  bool pause(double s);
+  void report(SessionEvent event, const std::string& message, double retry_in);
+
+  SerialSessionConfig config_;
+  SerialDevice& device_;
+  Reporter reporter_;
+  SerialPort port_;
+  std::mutex port_mutex_;  ///< held to write, and to open/close (the reader thread alone reads)
+  std::mutex wait_mutex_;
+  std::condition_variable wake_;
+  StopFlag stop_{ false };
+  std::atomic<bool> connected_{ false };
+  std::atomic<std::uint64_t> connections_{ 0 };
+  std::thread thread_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_SERIAL_SESSION_H
