@@ -92,19 +92,28 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
+  src/ros/command_input.cpp
+  src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
   src/ros/emulated_line.cpp
   src/ros/gps_publisher.cpp
   src/ros/gps_simulator.cpp
+  src/ros/gps_truth_model.cpp
   src/ros/ground_truth_tf.cpp
   src/ros/gyro_publisher.cpp
   src/ros/gyro_simulator.cpp
+  src/ros/gyro_truth_model.cpp
+  src/ros/joint_states_publisher.cpp
+  src/ros/laser_publisher.cpp
   src/ros/laser_simulator.cpp
+  src/ros/laser_truth_model.cpp
   src/ros/motion_simulator.cpp
   src/ros/params.cpp
   src/ros/sensor_seed.cpp
   src/ros/serial_params.cpp
+  src/ros/sonar_publisher.cpp
   src/ros/sonar_simulator.cpp
+  src/ros/sonar_truth_model.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp

@@ -93,6 +93,7 @@ foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
 endforeach()
 
 # --- ROS-layer helpers that need no master ---
-catkin_add_gtest(romeo_ros_unit_tests test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_sensor_messages.cpp
+                 test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")

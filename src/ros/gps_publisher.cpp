@@ -40,10 +40,17 @@ sensor_msgs::NavSatFix navSatFixOf(const GnssFix& fix, const GpsPublisherConfig&
   m.latitude = fix.lat_deg;
   m.longitude = fix.lon_deg;
   m.altitude = fix.alt_m;
+  if (fix.covariance == GnssCovariance::kUnknown)
+  {
+    m.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+    return m;
+  }
   // Row-major 3x3 in ENU (east, north, up), m², as NavSatFix.msg specifies.
   for (int i = 0; i < 3; ++i)
     m.position_covariance[i * 4] = fix.position_sigma[i] * fix.position_sigma[i];
-  m.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
+  m.position_covariance_type = fix.covariance == GnssCovariance::kKnown ?
+                                   sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN :
+                                   sensor_msgs::NavSatFix::COVARIANCE_TYPE_APPROXIMATED;
   return m;
 }
 

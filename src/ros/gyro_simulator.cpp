@@ -1,47 +1,12 @@
 #include "romeo/ros/gyro_simulator.h"
 
-#include <cmath>
-#include <stdexcept>
-
-#include "romeo/core/config_check.h"
-#include "romeo/ros/sensor_seed.h"
-#include "romeo/ros/truth_state.h"
-
 namespace romeo
 {
 
-GyroSimulatorConfig readGyroSimulatorConfig(const ros::NodeHandle& pnh)
-{
-  GyroSimulatorConfig c;
-  GyroConfig& g = c.gyro;
-  readParam(pnh, "rate_hz", g.rate_hz);
-  readParam(pnh, "arw_deg_rt_h", g.arw_deg_rt_h);
-  readParam(pnh, "bias_instability_deg_h", g.bias_instability_deg_h);
-  readParam(pnh, "bias_tau_s", g.bias_tau_s);
-  readParam(pnh, "turn_on_bias_sigma_deg_h", g.turn_on_bias_sigma_deg_h);
-  if (pnh.hasParam("turn_on_bias_deg_h"))
-  {
-    double fixed = 0.0;
-    readParam(pnh, "turn_on_bias_deg_h", fixed);
-    g.turn_on_bias_deg_h = fixed;
-  }
-  readParam(pnh, "scale_factor_ppm", g.scale_factor_ppm);
-  readParam(pnh, "earth_rate", g.earth_rate);
-  readParam(pnh, "latitude_deg", g.latitude_deg);
-  readParam(pnh, "range_dps", g.range_dps);
-  g.seed = readSensorSeed(pnh, kGyroSeedStream);
-  readParam(pnh, "link", c.link);
-  requireNonEmpty("link", c.link);
-  g.validate();
-  return c;
-}
-
 GyroSimulator::GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
                              const RobotFrames& frames, const std::string& log_name)
-  : config_(config)
-  , axis_(mount.linear().col(2))
-  , log_name_(log_name)
-  , model_(config.gyro)
+  : log_name_(log_name)
+  , model_(config, mount, log_name)
   , publisher_(nh, GyroPublisherConfig{ frames.frame(config.link) })
 {
   truth_sub_ = nh.subscribe("ground_truth", 100, &GyroSimulator::truthCb, this, ros::TransportHints().tcpNoDelay());
@@ -49,35 +14,9 @@ GyroSimulator::GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& conf
 
 void GyroSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  const TruthState truth = truthFromOdometry(*msg);
-  // The rate about the sensing axis; on a level mount this is angular_velocity_base.z.
-  const double rate = axis_.dot(truth.angular_velocity_base);
-  if (!std::isfinite(rate))
-  {
-    // One bad message must not reset the gyro: skip it, the model keeps its state.
-    ROS_ERROR_THROTTLE(1.0, "[%s] non-finite ground_truth at %.3f s: ignored", log_name_.c_str(), truth.stamp);
-    return;
-  }
-  std::vector<GyroSample> samples;
-  try
-  {
-    samples = model_.update(truth.stamp, rate);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    // Time went backwards (sim time restarted, a bag looped) or jumped too far: start a new run.
-    ROS_WARN_THROTTLE(1.0, "[%s] %s: gyro model restarted at %.3f s", log_name_.c_str(), e.what(), truth.stamp);
-    model_ = GyroModel(config_.gyro);
-    samples = model_.update(truth.stamp, rate);
-  }
-  for (const GyroSample& s : samples)
-  {
-    if (s.saturated)
-      ROS_WARN_THROTTLE(1.0, "[%s] yaw rate beyond the input range (%.1f deg/s): output saturated",
-                        log_name_.c_str(), config_.gyro.range_dps);
+  for (const GyroSample& s : model_.update(*msg))
     if (!publisher_.publish(s))
       ROS_ERROR_THROTTLE(1.0, "[%s] sample at %.3f s is not finite: not published", log_name_.c_str(), s.stamp);
-  }
 }
 
 }  // namespace romeo

@@ -1,86 +1,24 @@
 #include "romeo/ros/laser_simulator.h"
 
-#include <sensor_msgs/LaserScan.h>
-
-#include "romeo/core/cast_scene.h"
-#include "romeo/ros/sensor_seed.h"
-#include "romeo/ros/truth_state.h"
-#include "romeo/ros/world_params.h"
-
 namespace romeo
 {
-namespace
-{
-// A SICK LMS 200 mirror turns at 75 Hz and sweeps a full circle per turn.
-constexpr double kMirrorRateHz = 75.0;
-}  // namespace
-
-LaserSimConfig readLaserSimConfig(const ros::NodeHandle& pnh)
-{
-  LaserSimConfig c;
-  LaserConfig& l = c.laser;
-  readParam(pnh, "angle_min", l.angle_min);
-  readParam(pnh, "angle_max", l.angle_max);
-  readParam(pnh, "beams", l.beams);
-  readParam(pnh, "range_min", l.range_min);
-  readParam(pnh, "range_max", l.range_max);
-  readParam(pnh, "rate", l.rate_hz);
-  readParam(pnh, "range_noise", l.range_noise);
-  readParam(pnh, "link", c.link);
-  c.seed = readSensorSeed(pnh, kLaserSeedStream);
-  l.validate();
-  c.world = readWorldConfig(pnh);
-  return c;
-}
 
 LaserSimulator::LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config, const RobotFrames& frames,
                                std::shared_ptr<const World> world, const Eigen::Isometry3d& mount,
                                const std::string& log_name)
-  : config_(config)
-  , frame_id_(frames.frame(config.link))
-  , log_name_(log_name)
-  , world_(std::move(world))
-  , mount_(mount)
-  , scanner_(config.laser, config.seed)
-  , clock_(config.laser.rate_hz)
+  : model_(config.laser, config.seed, std::move(world), mount, log_name)
+  , publisher_(nh, laserPublisherConfig(config.laser, frames.frame(config.link)))
 {
-  scan_pub_ = nh.advertise<sensor_msgs::LaserScan>("scan", 5);
   truth_sub_ = nh.subscribe("ground_truth", 20, &LaserSimulator::truthCb, this);
 }
 
 void LaserSimulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  due_.clear();
-  try
-  {
-    clock_.advance(msg->header.stamp.toSec(), due_);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_WARN_THROTTLE(1.0, "[%s] %s: restarting the scan schedule", log_name_.c_str(), e.what());
-    clock_ = SampleClock(config_.laser.rate_hz);
+  // Nobody listening, no casting; the schedule still advances.
+  if (!model_.due(*msg) || !publisher_.wanted())
     return;
-  }
-  // The scan is taken at the step that reaches its epoch; nobody listening, no casting.
-  if (due_.empty() || scan_pub_.getNumSubscribers() == 0)
-    return;
-  const TruthState truth = truthFromOdometry(*msg);
-  const CastScene scene(&world_->caster());
-  scanner_.scan(scene, truth.world_from_base * mount_, ranges_);
-
-  const LaserConfig& l = config_.laser;
-  sensor_msgs::LaserScan::Ptr scan(new sensor_msgs::LaserScan);
-  scan->header.stamp = msg->header.stamp;
-  scan->header.frame_id = frame_id_;
-  scan->angle_min = static_cast<float>(l.angle_min);
-  scan->angle_max = static_cast<float>(l.angle_max);
-  scan->angle_increment = static_cast<float>(l.increment());
-  scan->time_increment = static_cast<float>(l.increment() / (2.0 * M_PI * kMirrorRateHz));
-  scan->scan_time = static_cast<float>(1.0 / l.rate_hz);
-  scan->range_min = static_cast<float>(l.range_min);
-  scan->range_max = static_cast<float>(l.range_max);
-  scan->ranges = ranges_;
-  scan_pub_.publish(scan);
+  model_.scan(*msg, ranges_);
+  publisher_.publish(msg->header.stamp, ranges_);
 }
 
 }  // namespace romeo

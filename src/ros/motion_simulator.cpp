@@ -3,10 +3,8 @@
 #include <cmath>
 
 #include <nav_msgs/Odometry.h>
-#include <sensor_msgs/JointState.h>
 #include <tf2/LinearMath/Quaternion.h>
 
-#include "romeo/DcxState.h"
 #include "romeo/core/kinematics.h"
 #include "romeo/ros/sensor_seed.h"
 
@@ -52,30 +50,13 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   , frames_(frames)
   , log_name_(log_name)
   , model_(config.vehicle, config.initial_pose)
-  , guard_(config.vehicle, config.cmd_timeout)
+  , input_(nh, config.vehicle, config.cmd_timeout, log_name)
   , dcx_sensor_(config.dcx, config.vehicle, config.seed)
+  , dcx_publisher_(nh, frames.base)
+  , joints_publisher_(nh, config.vehicle)
 {
-  dcx_pub_ = nh.advertise<DcxState>("dcx", 10);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
-  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
-  cmd_sub_ = nh.subscribe("cmd", 10, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
   timer_ = nh.createTimer(ros::Duration(config_.step_period), &MotionSimulator::timerCb, this);
-}
-
-void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
-{
-  const CommandResult r = guard_.submit(ros::Time::now().toSec(), msg->speed, msg->curvature);
-  if (r.verdict == CommandVerdict::RejectedNonFinite)
-  {
-    ROS_ERROR_THROTTLE(1.0, "[%s] rejected a non-finite command (speed %f, curvature %f): ignored", log_name_.c_str(),
-                       msg->speed, msg->curvature);
-  }
-  else if (r.verdict == CommandVerdict::Clamped)
-  {
-    ROS_WARN_THROTTLE(1.0, "[%s] command (speed %.3f m/s, curvature %.4f 1/m) limited to (%.3f, %.4f)",
-                      log_name_.c_str(), msg->speed, msg->curvature, r.clamped.reference.speed,
-                      r.clamped.reference.curvature);
-  }
 }
 
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
@@ -83,45 +64,17 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
   // dt is the configured step, never a clock difference, so a run replays identically; the stamp
   // is the tick's expected time, which advances by exactly one step per tick.
   const ros::Time stamp = event.current_expected;
-  const double t = stamp.toSec();
-  const bool timed_out = guard_.timedOut(t);
-  if (timed_out && !was_timed_out_)
-    ROS_WARN("[%s] no valid command for %.2f s: stopping", log_name_.c_str(), config_.cmd_timeout);
-  was_timed_out_ = timed_out;
-
   const double distance_before = model_.state().distance;
-  model_.step(guard_.reference(t), config_.step_period);
+  model_.step(input_.reference(stamp.toSec()), config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);
   // The seed's control thread: the motor controller reports once per control period.
   if (++steps_since_control_ >= config_.stepsPerControl())
   {
     steps_since_control_ = 0;
-    publishControl(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+    dcx_publisher_.publish(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+    joints_publisher_.publish(stamp, model_.state().curvature, wheel_spin_);
   }
   publishTruth(stamp);
-}
-
-void MotionSimulator::publishControl(const ros::Time& stamp, const DcxMeasurement& m)
-{
-  const VehicleState& s = model_.state();
-  DcxState::Ptr dcx(new DcxState);
-  dcx->header.stamp = stamp;
-  dcx->header.frame_id = frames_.base;
-  dcx->speed = m.speed;
-  dcx->curvature = m.curvature;
-  dcx->steering_angle = m.steering_angle;
-  dcx->traction_ticks = m.traction_ticks;
-  dcx->steering_ticks = m.steering_ticks;
-  dcx_pub_.publish(dcx);
-
-  sensor_msgs::JointState::Ptr joints(new sensor_msgs::JointState);
-  joints->header.stamp = stamp;
-  const SteeringAngles steer = ackermannAngles(config_.vehicle, s.curvature);
-  joints->name = { "front_left_steering_joint", "front_right_steering_joint", "front_left_wheel_joint",
-                   "front_right_wheel_joint",   "rear_left_wheel_joint",      "rear_right_wheel_joint" };
-  joints->position = { steer.left,           steer.right,          wheel_spin_.front_left,
-                       wheel_spin_.front_right, wheel_spin_.rear_left, wheel_spin_.rear_right };
-  joints_pub_.publish(joints);
 }
 
 void MotionSimulator::publishTruth(const ros::Time& stamp)

@@ -59,6 +59,14 @@ struct GnssConfig
   GnssErrorParams errorParams() const;
 };
 
+/// How a fix's position_sigma was obtained: sensor_msgs/NavSatFix position_covariance_type.
+enum class GnssCovariance
+{
+  kKnown,         ///< DIAGONAL_KNOWN: the model's own σ, or a receiver's GST
+  kApproximated,  ///< APPROXIMATED: a driver's estimate from HDOP and the fix quality
+  kUnknown        ///< UNKNOWN: published as zeros
+};
+
 /// One receiver output epoch.
 struct GnssFix
 {
@@ -71,6 +79,7 @@ struct GnssFix
   double alt_m = 0.0;    ///< altitude above the WGS-84 ellipsoid, m
   Eigen::Vector3d position_enu = Eigen::Vector3d::Zero();    ///< the same fix in `map` ENU, m
   Eigen::Vector3d position_sigma = Eigen::Vector3d::Zero();  ///< 1σ east, north, up, m
+  GnssCovariance covariance = GnssCovariance::kKnown;        ///< where position_sigma comes from
   Eigen::Vector3d velocity_enu = Eigen::Vector3d::Zero();    ///< velocity in `map` ENU axes, m/s
   Eigen::Vector3d velocity_sigma = Eigen::Vector3d::Zero();  ///< 1σ east, north, up, m/s
 

@@ -27,7 +27,8 @@ struct GpsPublisherConfig
 int navSatStatusOf(GnssFixType type);
 
 /// The NavSatFix of one fix, stamped with its time of validity (fix.stamp). A valid fix carries the
-/// position and the diagonal ENU covariance position_sigma² (COVARIANCE_TYPE_DIAGONAL_KNOWN). A fix
+/// position and the diagonal ENU covariance position_sigma², of the type fix.covariance says
+/// (DIAGONAL_KNOWN from the model or a receiver's GST, APPROXIMATED from HDOP; UNKNOWN: zeros). A fix
 /// outside coverage (outage) is STATUS_NO_FIX with latitude, longitude, altitude and covariance all zero
 /// and COVARIANCE_TYPE_UNKNOWN: no NaN, and nothing a consumer checking the status would use.
 sensor_msgs::NavSatFix navSatFixOf(const GnssFix& fix, const GpsPublisherConfig& config);

@@ -1,5 +1,6 @@
-// ROS side of the simulated laser: casts a sensor_msgs/LaserScan on `scan` from the laser frame's true
-// pose (ground_truth * URDF mount) whenever a scan falls due by the ground_truth stamps.
+// ROS side of the simulated laser: the LaserTruthModel casts a scan whenever one falls due by the
+// ground_truth stamps (and someone listens), and the LaserPublisher publishes it on `scan`, as the SICK
+// driver does on the vehicle.
 #ifndef ROMEO_ROS_LASER_SIMULATOR_H
 #define ROMEO_ROS_LASER_SIMULATOR_H
 
@@ -10,25 +11,12 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
-#include "romeo/core/laser_scanner.h"
-#include "romeo/core/sample_clock.h"
-#include "romeo/core/world.h"
+#include "romeo/ros/laser_publisher.h"
+#include "romeo/ros/laser_truth_model.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
 {
-
-/// Everything the laser simulator reads from its parameters.
-struct LaserSimConfig
-{
-  LaserConfig laser;
-  WorldConfig world;
-  std::string link = "laser_link";  ///< URDF link of the sensor
-  std::uint64_t seed = 0;
-};
-
-/// Reads and validates the laser parameters (private node handle).
-LaserSimConfig readLaserSimConfig(const ros::NodeHandle& private_nh);
 
 /// Subscribes ground_truth, publishes scan.
 class LaserSimulator
@@ -40,17 +28,10 @@ public:
 private:
   void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
 
-  LaserSimConfig config_;
-  std::string frame_id_;
-  std::string log_name_;
-  std::shared_ptr<const World> world_;
-  Eigen::Isometry3d mount_;
-  LaserScanner scanner_;
-  SampleClock clock_;
-  std::vector<double> due_;
+  LaserTruthModel model_;
+  LaserPublisher publisher_;
   std::vector<float> ranges_;
   ros::Subscriber truth_sub_;
-  ros::Publisher scan_pub_;
 };
 
 }  // namespace romeo

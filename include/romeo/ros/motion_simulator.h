@@ -2,7 +2,9 @@
 // vehicle model with the guarded reference and publishes the true pose; every control_period it
 // publishes the DCX data and the joint states. Sensor simulators take their timing from the
 // ground_truth stamps, so the whole vehicle follows this one clock.
-// Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out).
+// Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out). In
+// hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx), so
+// the vehicle is driven, and measured, through the DCX serial line and its driver.
 #ifndef ROMEO_ROS_MOTION_SIMULATOR_H
 #define ROMEO_ROS_MOTION_SIMULATOR_H
 
@@ -11,12 +13,13 @@
 
 #include <ros/ros.h>
 
-#include "romeo/DriveCommand.h"
 #include "romeo/core/ackermann.h"
-#include "romeo/core/command_guard.h"
 #include "romeo/core/dcx_sensor.h"
 #include "romeo/core/motion_config.h"
 #include "romeo/core/vehicle_model.h"
+#include "romeo/ros/command_input.h"
+#include "romeo/ros/dcx_publisher.h"
+#include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
@@ -25,7 +28,7 @@ namespace romeo
 /// Reads every motion parameter (with defaults) from the private node handle; validates it.
 MotionConfig readMotionConfig(const ros::NodeHandle& private_nh);
 
-/// Owns the model, the command guard and the DCX sensor of one vehicle.
+/// Owns the model, the command input (guard) and the DCX sensor of one vehicle.
 class MotionSimulator
 {
 public:
@@ -34,23 +37,21 @@ public:
                   const std::string& log_name);
 
 private:
-  void cmdCb(const DriveCommand::ConstPtr& msg);
   void timerCb(const ros::TimerEvent& event);
-  void publishControl(const ros::Time& stamp, const DcxMeasurement& dcx);
   void publishTruth(const ros::Time& stamp);
 
   MotionConfig config_;
   RobotFrames frames_;
   std::string log_name_;
   VehicleModel model_;
-  CommandGuard guard_;
+  CommandInput input_;
   DcxSensor dcx_sensor_;
   WheelSpin wheel_spin_;
-  bool was_timed_out_ = true;
   int steps_since_control_ = 0;
 
-  ros::Subscriber cmd_sub_;
-  ros::Publisher dcx_pub_, truth_pub_, joints_pub_;
+  DcxPublisher dcx_publisher_;
+  JointStatesPublisher joints_publisher_;
+  ros::Publisher truth_pub_;
   ros::Timer timer_;
 };
 

@@ -1,5 +1,6 @@
-// ROS side of the simulated sonar ring: sensor_msgs/Range on `sonar/<i>` (frame <ns>/sonar_<i>_link) for
-// each sonar, fired together whenever a ping falls due by the ground_truth stamps.
+// ROS side of the simulated sonar ring: the SonarTruthModel fires the ring whenever a ping falls due
+// by the ground_truth stamps (and someone listens), and the SonarPublisher publishes each reading on
+// `sonar/<i>` (frame <ns>/sonar_<i>_link), as the sonar driver does on the vehicle.
 #ifndef ROMEO_ROS_SONAR_SIMULATOR_H
 #define ROMEO_ROS_SONAR_SIMULATOR_H
 
@@ -10,25 +11,15 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
-#include "romeo/core/sample_clock.h"
-#include "romeo/core/sonar_ring.h"
-#include "romeo/core/world.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/sonar_publisher.h"
+#include "romeo/ros/sonar_truth_model.h"
 
 namespace romeo
 {
 
-/// Everything the sonar simulator reads from its parameters.
-struct SonarSimConfig
-{
-  SonarConfig sonar;
-  WorldConfig world;
-  int count = 8;  ///< sonars; sonar i sits at URDF link sonar_<i>_link
-  std::uint64_t seed = 0;
-};
-
-/// Reads and validates the sonar parameters (private node handle).
-SonarSimConfig readSonarSimConfig(const ros::NodeHandle& private_nh);
+/// The publisher fields of a simulated ring.
+SonarPublisherConfig sonarPublisherConfig(const SonarConfig& sonar, const RobotFrames& frames, int count);
 
 /// Subscribes ground_truth, publishes sonar/<i>.
 class SonarSimulator
@@ -41,18 +32,11 @@ public:
 
 private:
   void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
-  bool anyoneListening() const;
 
-  SonarSimConfig config_;
-  std::vector<std::string> frame_ids_;
-  std::string log_name_;
-  std::shared_ptr<const World> world_;
-  SonarRing ring_;
-  SampleClock clock_;
-  std::vector<double> due_;
+  SonarTruthModel model_;
+  SonarPublisher publisher_;
   std::vector<float> ranges_;
   ros::Subscriber truth_sub_;
-  std::vector<ros::Publisher> pubs_;
 };
 
 }  // namespace romeo

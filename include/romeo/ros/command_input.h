@@ -1,0 +1,43 @@
+// The `cmd` input of whatever drives the vehicle's actuators, the simulator's physics or the real DCX
+// controller: DriveCommand messages through the core CommandGuard (non-finite rejection, clamping to
+// the vehicle's limits, the cmd_timeout watchdog) with per-instance throttled logs. One path, so the
+// simulated and the real vehicle refuse and limit commands identically.
+#ifndef ROMEO_ROS_COMMAND_INPUT_H
+#define ROMEO_ROS_COMMAND_INPUT_H
+
+#include <string>
+
+#include <ros/ros.h>
+
+#include "romeo/DriveCommand.h"
+#include "romeo/core/command_guard.h"
+#include "romeo/core/log_throttle.h"
+
+namespace romeo
+{
+
+/// Subscribes `cmd` (romeo/DriveCommand: speed m/s, curvature 1/m) on nh.
+class CommandInput
+{
+public:
+  /// vehicle validated; cmd_timeout (s) > 0; log_name prefixes the log lines.
+  CommandInput(ros::NodeHandle nh, const VehicleConfig& vehicle, double cmd_timeout, const std::string& log_name);
+
+  /// The guarded reference at time t (s of ROS time); warns once each time the watchdog trips.
+  DriveReference reference(double t);
+  bool timedOut(double t) const { return guard_.timedOut(t); }
+
+private:
+  void cmdCb(const DriveCommand::ConstPtr& msg);
+
+  CommandGuard guard_;
+  double cmd_timeout_;
+  std::string log_name_;
+  bool was_timed_out_ = true;
+  LogThrottle rejected_log_{ 1.0 }, clamped_log_{ 1.0 };
+  ros::Subscriber sub_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_COMMAND_INPUT_H

@@ -1,0 +1,76 @@
+#include "romeo/ros/laser_truth_model.h"
+
+#include <stdexcept>
+
+#include <ros/console.h>
+
+#include "romeo/core/cast_scene.h"
+#include "romeo/ros/params.h"
+#include "romeo/ros/sensor_seed.h"
+#include "romeo/ros/truth_state.h"
+#include "romeo/ros/world_params.h"
+
+namespace romeo
+{
+
+LaserSimConfig readLaserSimConfig(const ros::NodeHandle& pnh)
+{
+  LaserSimConfig c;
+  LaserConfig& l = c.laser;
+  readParam(pnh, "angle_min", l.angle_min);
+  readParam(pnh, "angle_max", l.angle_max);
+  readParam(pnh, "beams", l.beams);
+  readParam(pnh, "range_min", l.range_min);
+  readParam(pnh, "range_max", l.range_max);
+  readParam(pnh, "rate", l.rate_hz);
+  readParam(pnh, "range_noise", l.range_noise);
+  readParam(pnh, "link", c.link);
+  c.seed = readSensorSeed(pnh, kLaserSeedStream);
+  l.validate();
+  c.world = readWorldConfig(pnh);
+  return c;
+}
+
+LaserTruthModel::LaserTruthModel(const LaserConfig& laser, std::uint64_t seed, std::shared_ptr<const World> world,
+                                 const Eigen::Isometry3d& mount, const std::string& log_name)
+  : seed_(seed)
+  , log_name_(log_name)
+  , world_(std::move(world))
+  , mount_(mount)
+  , scanner_(laser, seed)
+  , clock_(laser.rate_hz)
+{
+}
+
+bool LaserTruthModel::due(const nav_msgs::Odometry& msg)
+{
+  due_.clear();
+  try
+  {
+    clock_.advance(msg.header.stamp.toSec(), due_);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_THROTTLE(1.0, "[%s] %s: restarting the scan schedule", log_name_.c_str(), e.what());
+    clock_ = SampleClock(scanner_.config().rate_hz);
+    return false;
+  }
+  // The scan is taken at the step that reaches its epoch.
+  return !due_.empty();
+}
+
+void LaserTruthModel::scan(const nav_msgs::Odometry& msg, std::vector<float>& ranges)
+{
+  const TruthState truth = truthFromOdometry(msg);
+  const CastScene scene(&world_->caster());
+  scanner_.scan(scene, truth.world_from_base * mount_, ranges);
+}
+
+void LaserTruthModel::setLaser(const LaserConfig& laser)
+{
+  laser.validate();
+  // The schedule stays: only the beams change (the rate is not part of a SICK variant).
+  scanner_ = LaserScanner(laser, seed_);
+}
+
+}  // namespace romeo
