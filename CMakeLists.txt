@@ -67,19 +67,25 @@ add_library(romeo_core
   src/core/gyro_model.cpp
   src/core/sample_clock.cpp
   # device protocols
+  src/core/dcx_controller.cpp
   src/core/dcx_link.cpp
   src/core/dcx_protocol.cpp
   src/core/dsp3000.cpp
+  src/core/dsp3000_device.cpp
   src/core/nmea_encode.cpp
   src/core/nmea_fields.cpp
   src/core/nmea_fix.cpp
+  src/core/nmea_gnss.cpp
   src/core/nmea_parse.cpp
   src/core/nmea_splitter.cpp
   src/core/sick_lms.cpp
   src/core/sick_lms_commands.cpp
+  src/core/sick_lms_device.cpp
+  src/core/sick_lms_startup.cpp
   src/core/sonar_line.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
   src/core/backoff.cpp
+  src/core/device_clock.cpp
   src/core/emulated_port.cpp
   src/core/paced_writer.cpp
   src/core/pseudo_terminal.cpp
@@ -93,8 +99,12 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
   src/ros/command_input.cpp
+  src/ros/dcx_driver.cpp
+  src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/dsp3000_driver.cpp
+  src/ros/dsp3000_emulator.cpp
   src/ros/emulated_line.cpp
   src/ros/gps_publisher.cpp
   src/ros/gps_simulator.cpp
@@ -108,9 +118,15 @@ add_library(romeo_ros
   src/ros/laser_simulator.cpp
   src/ros/laser_truth_model.cpp
   src/ros/motion_simulator.cpp
+  src/ros/nmea_gps_driver.cpp
+  src/ros/nmea_gps_emulator.cpp
   src/ros/params.cpp
   src/ros/sensor_seed.cpp
   src/ros/serial_params.cpp
+  src/ros/sick_lms_driver.cpp
+  src/ros/sick_lms_emulator.cpp
+  src/ros/sonar_driver.cpp
+  src/ros/sonar_emulator.cpp
   src/ros/sonar_publisher.cpp
   src/ros/sonar_simulator.cpp
   src/ros/sonar_truth_model.cpp
@@ -125,6 +141,7 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
+  # simulation
   src/nodelets/gps_simulator_nodelet.cpp
   src/nodelets/ground_truth_tf_nodelet.cpp
   src/nodelets/gyro_simulator_nodelet.cpp
@@ -132,7 +149,19 @@ add_library(romeo_nodelets
   src/nodelets/motion_simulator_nodelet.cpp
   src/nodelets/odometry_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
-  src/nodelets/world_markers_nodelet.cpp)
+  src/nodelets/world_markers_nodelet.cpp
+  # hardware drivers (serial ports)
+  src/nodelets/dcx_driver_nodelet.cpp
+  src/nodelets/dsp3000_driver_nodelet.cpp
+  src/nodelets/nmea_gps_driver_nodelet.cpp
+  src/nodelets/sick_lms_driver_nodelet.cpp
+  src/nodelets/sonar_driver_nodelet.cpp
+  # device emulators (pseudo-terminals), for hil.launch
+  src/nodelets/dcx_emulator_nodelet.cpp
+  src/nodelets/dsp3000_emulator_nodelet.cpp
+  src/nodelets/nmea_gps_emulator_nodelet.cpp
+  src/nodelets/sick_lms_emulator_nodelet.cpp
+  src/nodelets/sonar_emulator_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
 target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
 

@@ -24,5 +24,35 @@
     <class name="romeo/GyroSimulator" type="romeo::GyroSimulatorNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulated fibre-optic yaw gyro (DSP-3000 class) driven by ground_truth: gyro (Imu).</description>
     </class>
+    <class name="romeo/DcxDriver" type="romeo::DcxDriverNodelet" base_class_type="nodelet::Nodelet">
+      <description>Hardware: the DCX motion controller over its serial line protocol: cmd in (guarded); dcx, joint_states out.</description>
+    </class>
+    <class name="romeo/NmeaGpsDriver" type="romeo::NmeaGpsDriverNodelet" base_class_type="nodelet::Nodelet">
+      <description>Hardware: an NMEA 0183 GNSS receiver on a serial port: gps/fix, gps/vel.</description>
+    </class>
+    <class name="romeo/Dsp3000GyroDriver" type="romeo::Dsp3000GyroDriverNodelet" base_class_type="nodelet::Nodelet">
+      <description>Hardware: a KVH DSP-3000 fibre-optic gyro on a serial port: gyro (Imu).</description>
+    </class>
+    <class name="romeo/SickLmsDriver" type="romeo::SickLmsDriverNodelet" base_class_type="nodelet::Nodelet">
+      <description>Hardware: a SICK LMS 2xx laser on a serial port (start-up telegrams, continuous scans): scan.</description>
+    </class>
+    <class name="romeo/SonarDriver" type="romeo::SonarDriverNodelet" base_class_type="nodelet::Nodelet">
+      <description>Hardware: the ultrasonic ring's serial line: sonar/i (Range).</description>
+    </class>
+    <class name="romeo/DcxEmulator" type="romeo::DcxEmulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Emulator: the DCX controller on a pseudo-terminal; set-points to hil/cmd, hil/dcx to feedback lines.</description>
+    </class>
+    <class name="romeo/NmeaGpsEmulator" type="romeo::NmeaGpsEmulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Emulator: a GNSS receiver on a pseudo-terminal, NMEA from the GNSS model on ground_truth.</description>
+    </class>
+    <class name="romeo/Dsp3000Emulator" type="romeo::Dsp3000EmulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Emulator: a DSP-3000 gyro on a pseudo-terminal (R/A/P/Z), from the gyro model on ground_truth.</description>
+    </class>
+    <class name="romeo/SickLmsEmulator" type="romeo::SickLmsEmulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Emulator: a SICK LMS 200 on a pseudo-terminal (telegrams, 0xB0 scans), cast against the shared world.</description>
+    </class>
+    <class name="romeo/SonarEmulator" type="romeo::SonarEmulatorNodelet" base_class_type="nodelet::Nodelet">
+      <description>Emulator: the sonar ring on a pseudo-terminal, cone-cast against the shared world.</description>
+    </class>
   </library>
 </class_libraries>

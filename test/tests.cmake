@@ -23,9 +23,11 @@ target_compile_options(romeo_sensor_model_tests PRIVATE ${ROMEO_WARNINGS})
 
 catkin_add_gtest(romeo_codec_tests
   test/core/test_dcx_protocol.cpp
+  test/core/test_device_emulation.cpp
   test/core/test_dsp3000.cpp
   test/core/test_nmea.cpp
   test/core/test_nmea_encode.cpp
+  test/core/test_nmea_gnss.cpp
   test/core/test_sick_lms.cpp
   test/core/test_sonar_line.cpp)
 target_link_libraries(romeo_codec_tests romeo_core gtest_main)
@@ -37,6 +39,7 @@ target_compile_definitions(romeo_codec_tests PRIVATE
 # --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection (no master) ---
 catkin_add_gtest(romeo_serial_tests
   test/core/test_emulated_port.cpp
+  test/core/test_line_timing.cpp
   test/core/test_paced_writer.cpp)
 target_link_libraries(romeo_serial_tests romeo_core gtest_main)
 target_compile_options(romeo_serial_tests PRIVATE ${ROMEO_WARNINGS})

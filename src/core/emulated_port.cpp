@@ -23,8 +23,8 @@ void EmulatedPortConfig::validate() const
   requireBaud("baud", baud);
   if (queue_limit < 1 || queue_limit > 1000)
     throw ConfigError("queue_limit", "must be within [1, 1000] (got " + std::to_string(queue_limit) + ")");
-  if (!link.empty() && link.front() != '/')
-    throw ConfigError("link", "must be an absolute path (got '" + link + "')");
+  if (!port.empty() && port.front() != '/')
+    throw ConfigError("port", "must be an absolute path (got '" + port + "')");
 }
 
 EmulatedPort::EmulatedPort(const EmulatedPortConfig& config, Receiver receiver)
@@ -46,8 +46,8 @@ EmulatedPort::~EmulatedPort()
 void EmulatedPort::open()
 {
   auto pty = std::make_unique<PseudoTerminal>(config_.baud);
-  if (!config_.link.empty())
-    replaceSymlink(config_.link, pty->slavePath());
+  if (!config_.port.empty())
+    replaceSymlink(config_.port, pty->slavePath());
   std::lock_guard<std::mutex> lock(mutex_);
   pty_ = std::move(pty);
 }
@@ -61,8 +61,8 @@ void EmulatedPort::close()
   }
   if (writer_)
     writer_->clear();
-  if (old && !config_.link.empty())
-    removeSymlinkTo(config_.link, old->slavePath());
+  if (old && !config_.port.empty())
+    removeSymlinkTo(config_.port, old->slavePath());
   // `old` closes the master here: the host's next read sees the hang-up.
 }
 

@@ -26,6 +26,7 @@ void SerialSessionConfig::validate() const
   requireBaud("baud", baud);
   backoff.validate();
   requireNonNegative("data_timeout", data_timeout);
+  requireNonNegative("open_grace", open_grace);
   requireInRange("read_timeout", read_timeout, 0.001, 1.0);
   if (data_timeout > 0.0 && data_timeout < read_timeout)
     throw ConfigError("data_timeout", "must be 0 (never) or >= read_timeout");
@@ -46,6 +47,7 @@ void SerialSession::start()
   if (thread_.joinable())
     return;
   stop_ = false;
+  started_ = Clock::now();
   thread_ = std::thread([this] { run(); });
 }
 
@@ -118,7 +120,8 @@ double SerialSession::session(Backoff& backoff)
   catch (const SerialError& e)
   {
     const double d = backoff.next();
-    report(SessionEvent::OpenFailed, e.what() + retryText(d), d);
+    const bool early = Clock::now() - started_ < std::chrono::duration<double>(config_.open_grace);
+    report(early ? SessionEvent::Waiting : SessionEvent::OpenFailed, e.what() + retryText(d), d);
     return d;
   }
   try

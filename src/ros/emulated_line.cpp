@@ -18,7 +18,7 @@ void EmulatedLine::announce()
 {
   const std::string slave = port_.slavePath();
   pnh_.setParam("slave_path", slave);
-  const std::string link = config_.link.empty() ? std::string() : " (" + config_.link + ")";
+  const std::string link = config_.port.empty() ? std::string() : " (" + config_.port + ")";
   ROS_INFO("[%s] emulating the %s on %s%s at %d baud", log_name_.c_str(), device_.c_str(), slave.c_str(),
            link.c_str(), config_.baud);
 }
@@ -46,7 +46,7 @@ bool EmulatedLine::connectedCb(std_srvs::SetBool::Request& req, std_srvs::SetBoo
     {
       port_.close();
       pnh_.setParam("slave_path", std::string());
-      ROS_WARN("[%s] line unplugged (%s)", log_name_.c_str(), config_.link.c_str());
+      ROS_WARN("[%s] line unplugged (%s)", log_name_.c_str(), config_.port.c_str());
     }
     res.success = true;
     res.message = req.data ? port_.slavePath() : "unplugged";

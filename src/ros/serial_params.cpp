@@ -19,6 +19,7 @@ SerialSessionConfig readSerialSessionConfig(const ros::NodeHandle& pnh, int defa
   readParam(pnh, "retry_max", c.backoff.retry_max);
   readParam(pnh, "retry_factor", c.backoff.retry_factor);
   readParam(pnh, "data_timeout", c.data_timeout);
+  readParam(pnh, "open_grace", c.open_grace);
   c.validate();
   return c;
 }
@@ -27,7 +28,7 @@ EmulatedPortConfig readEmulatedPortConfig(const ros::NodeHandle& pnh, int defaul
 {
   EmulatedPortConfig c;
   c.baud = default_baud;
-  readParam(pnh, "link", c.link);
+  readParam(pnh, "port", c.port);
   readParam(pnh, "baud", c.baud);
   int queue_limit = static_cast<int>(c.queue_limit);
   readParam(pnh, "queue_limit", queue_limit);
@@ -46,6 +47,13 @@ SessionLogger::SessionLogger(const std::string& log_name, double repeat_period)
 void SessionLogger::operator()(SessionEvent event, const std::string& message, double /*retry_in*/)
 {
   const char* name = log_name_.c_str();
+  if (event == SessionEvent::Waiting)
+  {
+    if (last_ != event)
+      ROS_INFO("[%s] waiting for the port: %s", name, message.c_str());
+    last_ = event;
+    return;
+  }
   if (event == SessionEvent::Connected)
   {
     ROS_INFO("[%s] %s", name, message.c_str());

@@ -99,7 +99,7 @@ protected:
   EmulatedPortConfig config(int baud) const
   {
     EmulatedPortConfig c;
-    c.link = link_;
+    c.port = link_;
     c.baud = baud;
     c.validate();
     return c;
@@ -308,6 +308,18 @@ TEST(SerialSession, MissingPortRetriesWithBackoff)
             "port '/nonexistent/ttyROMEO': cannot open (No such file or directory); retrying in 0.1 s");
   EXPECT_EQ(driver.configured, 0);
   EXPECT_FALSE(session.connected());
+}
+
+TEST(SerialSession, AMissingPortIsOnlyWaitingDuringTheGrace)
+{
+  FakeDevice driver;
+  Events events;
+  SerialSessionConfig c = sessionConfig("/nonexistent/ttyROMEO", 9600);
+  c.open_grace = 0.5;
+  SerialSession session(c, driver, events.reporter());
+  session.start();
+  ASSERT_TRUE(waitUntil([&] { return events.count(SessionEvent::OpenFailed) >= 1; }, 3.0));
+  EXPECT_GE(events.count(SessionEvent::Waiting), 2);
 }
 
 TEST_F(EmulatedPortTest, SessionRetriesADeviceThatDoesNotComeUp)

@@ -23,7 +23,7 @@ namespace romeo
 /// Line settings of an emulated device; field names are the ROS parameter names.
 struct EmulatedPortConfig
 {
-  std::string link;              ///< symlink to the slave for the driver's `port` (empty: none)
+  std::string port;              ///< symlink to the slave, the path the driver opens (empty: none)
   int baud = 9600;               ///< the device's line speed, bit/s (8N1): pacing, and what the host must set
   std::size_t queue_limit = 8;   ///< messages waiting for the line; beyond, the oldest is dropped
 

@@ -6,6 +6,7 @@
 #define ROMEO_CORE_SERIAL_SESSION_H
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -28,6 +29,9 @@ struct SerialSessionConfig
   BackoffConfig backoff;      ///< `retry_initial`, `retry_max`, `retry_factor`
   double data_timeout = 2.0;  ///< s without a byte before the line counts as dead and is reopened; 0 = never
   double read_timeout = 0.05; ///< s per blocking read; the line is "idle" after this long without bytes
+  /// s after start() during which a port that cannot be opened is expected (an emulator still
+  /// starting, in hil.launch): reported as Waiting rather than OpenFailed; 0 on the vehicle.
+  double open_grace = 0.0;
 
   /// Throws ConfigError naming the first offending parameter.
   void validate() const;
@@ -55,6 +59,7 @@ public:
 /// What the session reports.
 enum class SessionEvent
 {
+  Waiting,          ///< the port cannot be opened yet, within open_grace of the start: retrying
   OpenFailed,       ///< the port cannot be opened (missing, busy, not a tty): retrying
   ConfigureFailed,  ///< opened, but the device did not come up: retrying
   Connected,        ///< configured; data flows
@@ -102,6 +107,7 @@ private:
   StopFlag stop_{ false };
   std::atomic<bool> connected_{ false };
   std::atomic<std::uint64_t> connections_{ 0 };
+  std::chrono::steady_clock::time_point started_;
   std::thread thread_;
 };
 

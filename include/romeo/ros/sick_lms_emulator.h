@@ -1,0 +1,65 @@
+// romeo/SickLmsEmulator: the SICK LMS 2xx's end of an emulated serial line. It powers up at 9600 baud
+// and answers the host's telegrams as the sensor does (SickLmsDevice: ACK + reply, baud changes after
+// the reply, variant, units, continuous output). While continuous output is on and a driver listens,
+// each scan the LaserTruthModel casts (the simulator's laser model on ground_truth, with the variant
+// the host set) goes out as a 0xB0 telegram paced at the line's rate. Like the sensor, it skips a
+// scan that falls due while the previous one is still on the wire: at 38400 baud a 361-value scan
+// takes 0.19 s, so 10 Hz epochs give 5 scans/s.
+#ifndef ROMEO_ROS_SICK_LMS_EMULATOR_H
+#define ROMEO_ROS_SICK_LMS_EMULATOR_H
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+
+#include "romeo/core/emulated_port.h"
+#include "romeo/core/sick_lms.h"
+#include "romeo/core/sick_lms_device.h"
+#include "romeo/ros/emulated_line.h"
+#include "romeo/ros/laser_truth_model.h"
+
+namespace romeo
+{
+
+/// Everything the emulator is configured with (see README, "Emulators").
+struct SickLmsEmulatorConfig
+{
+  LaserSimConfig laser;     ///< rate, noise, range and world as the simulator's (config/laser.yaml);
+                            ///< the angles and beams follow the variant the host sets
+  EmulatedPortConfig port;  ///< link, queue_limit; baud is the power-up 9600 (the host changes it)
+};
+
+/// Reads and validates the parameters; throws ConfigError naming the parameter.
+SickLmsEmulatorConfig readSickLmsEmulatorConfig(const ros::NodeHandle& private_nh);
+
+/// The laser model's configuration for a sensor variant: angle_min = -angle/2, values at resolution.
+LaserConfig laserForVariant(const LaserConfig& base, int angle_deg, sick_lms::Resolution resolution);
+
+class SickLmsEmulator
+{
+public:
+  SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const SickLmsEmulatorConfig& config,
+                  std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name);
+
+private:
+  void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
+  void requests(const char* data, std::size_t size);  // the line's reader thread
+
+  SickLmsEmulatorConfig config_;
+  std::mutex mutex_;  ///< guards device_, parser_ and model_: the ROS thread and the line's reader share them
+  SickLmsDevice device_;
+  sick_lms::FrameParser parser_;
+  LaserTruthModel model_;
+  std::vector<float> ranges_;
+  EmulatedLine line_;
+  ros::Subscriber truth_sub_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_SICK_LMS_EMULATOR_H
