@@ -1,0 +1,79 @@
+<!-- The complete hardware path without hardware: `roslaunch romeo hil.launch robot_id:=3`. One nodelet
+     manager runs the simulator's physics (MotionSimulator), the device emulators on pseudo-terminals
+     (emulators.launch) and the hardware drivers reading them (drivers.launch, as hw.launch), so cmd goes
+     through the DcxDriver, the DCX line and the DcxEmulator to the physics, and every sensor topic comes
+     from its serial driver. Same namespace, topics and frames as sim.launch and hw.launch.
+     Each public topic has exactly one publisher, the driver's: the MotionSimulator's cmd, dcx and
+     joint_states are remapped into hil/ (simulation-only plumbing, like ground_truth). -->
+<launch>
+  <arg name="robot_id" default="1"/>
+  <arg name="x" default="0.0"/>                 <!-- m, world frame `map` (ENU) -->
+  <arg name="y" default="0.0"/>                 <!-- m -->
+  <arg name="orientation_deg" default="0.0"/>   <!-- degrees from +Y, CCW (seed); REP-103 yaw = this + 90 -->
+  <arg name="seed" default="0"/>
+  <arg name="use_gyro" default="true"/>
+  <arg name="truth_tf" default="true"/>         <!-- simulation-only map -> odom so rviz shows the true pose -->
+  <arg name="world" default="$(find romeo)/maps/campus.bt"/>
+  <arg name="world_markers" default="true"/>
+  <arg name="gps" default="true"/>
+  <arg name="gyro" default="true"/>
+  <arg name="laser" default="true"/>
+  <arg name="sonar" default="true"/>
+  <arg name="port_dir" default="/tmp"/>         <!-- where the emulators' port symlinks go -->
+  <arg name="ns" default="romeo$(arg robot_id)"/>
+
+  <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
+    <param name="num_worker_threads" value="2"/>
+  </node>
+
+  <group ns="$(arg ns)">
+    <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
+    <param name="frame_prefix" value="$(arg ns)"/>
+    <node pkg="nodelet" type="nodelet" name="motion" args="load romeo/MotionSimulator manager" output="screen">
+      <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>
+      <param name="x" type="double" value="$(arg x)"/>
+      <param name="y" type="double" value="$(arg y)"/>
+      <param name="orientation_deg" type="double" value="$(arg orientation_deg)"/>
+      <param name="seed" type="int" value="$(arg seed)"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+      <remap from="cmd" to="hil/cmd"/>
+      <remap from="dcx" to="hil/dcx"/>
+      <remap from="joint_states" to="hil/joint_states"/>
+    </node>
+    <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
+          args="load romeo/GroundTruthTf manager" output="screen"/>
+  </group>
+
+  <include file="$(find romeo)/launch/emulators.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="port_dir" value="$(arg port_dir)"/>
+    <arg name="gps" value="$(arg gps)"/>
+    <arg name="gyro" value="$(arg gyro)"/>
+    <arg name="laser" value="$(arg laser)"/>
+    <arg name="sonar" value="$(arg sonar)"/>
+  </include>
+
+  <include file="$(find romeo)/launch/drivers.launch">
+    <arg name="robot_id" value="$(arg robot_id)"/>
+    <arg name="ns" value="$(arg ns)"/>
+    <arg name="use_gyro" value="$(arg use_gyro)"/>
+    <arg name="open_grace" value="10.0"/>
+    <arg name="gps" value="$(arg gps)"/>
+    <arg name="gyro" value="$(arg gyro)"/>
+    <arg name="laser" value="$(arg laser)"/>
+    <arg name="sonar" value="$(arg sonar)"/>
+    <arg name="dcx_port" value="$(arg port_dir)/$(arg ns)_dcx"/>
+    <arg name="gps_port" value="$(arg port_dir)/$(arg ns)_gps"/>
+    <arg name="gyro_port" value="$(arg port_dir)/$(arg ns)_gyro"/>
+    <arg name="laser_port" value="$(arg port_dir)/$(arg ns)_laser"/>
+    <arg name="sonar_port" value="$(arg port_dir)/$(arg ns)_sonar"/>
+  </include>
+
+  <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
+        args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">
+    <param name="world" value="$(arg world)"/>
+  </node>
+</launch>
