@@ -14,6 +14,7 @@
   <!-- s after start during which a missing port is expected (hil.launch: the emulators are starting) and
        logged as INFO; on the vehicle 0: a missing port is an ERROR at once. -->
   <arg name="open_grace" default="0.0"/>
+  <arg name="error_repeat" default="30.0"/>        <!-- s between log lines about the same failure repeating -->
   <!-- Serial ports and line speeds (8N1). -->
   <arg name="dcx_port" default="/dev/ttyUSB0"/>
   <arg name="dcx_baud" default="115200"/>
@@ -35,6 +36,7 @@
       <param name="port" value="$(arg dcx_port)"/>
       <param name="baud" type="int" value="$(arg dcx_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
+      <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
     </node>
 
     <node pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)" output="screen">
@@ -47,6 +49,7 @@
       <param name="port" value="$(arg gps_port)"/>
       <param name="baud" type="int" value="$(arg gps_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
+      <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
     </node>
 
     <node if="$(arg gyro)" pkg="nodelet" type="nodelet" name="gyro_driver"
@@ -55,6 +58,7 @@
       <param name="port" value="$(arg gyro_port)"/>
       <param name="baud" type="int" value="$(arg gyro_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
+      <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
     </node>
 
     <node if="$(arg laser)" pkg="nodelet" type="nodelet" name="laser_driver" args="load romeo/SickLmsDriver $(arg manager)"
@@ -62,6 +66,7 @@
       <param name="port" value="$(arg laser_port)"/>
       <param name="baud" type="int" value="$(arg laser_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
+      <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
       <param name="angle" value="180"/>
       <param name="resolution" value="50"/>       <!-- 1/100 deg: 361 values -->
       <param name="millimetres" value="true"/>
@@ -73,6 +78,7 @@
       <param name="port" value="$(arg sonar_port)"/>
       <param name="baud" type="int" value="$(arg sonar_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
+      <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
     </node>
 
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -7,6 +7,7 @@
   <arg name="ns" default="romeo$(arg robot_id)"/>
   <arg name="use_gyro" default="true"/>
   <arg name="open_grace" default="0.0"/>     <!-- s during which a missing port is only INFO -->
+  <arg name="error_repeat" default="30.0"/>  <!-- s between log lines about the same failure repeating -->
   <arg name="gps" default="true"/>
   <arg name="gyro" default="true"/>
   <arg name="laser" default="true"/>

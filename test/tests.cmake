@@ -74,12 +74,18 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart)
+          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart
+          hil_drive hil_reconnect hw_missing_port)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
+
+# The topic contract: sim.launch and hil.launch in turn, compared (one test node starts both).
+add_rostest_gtest(test_contract test/ros/contract.test test/ros/test_contract.cpp test/ros/contract_probe.cpp)
+target_link_libraries(test_contract romeo_ros)
+add_dependencies(test_contract romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5

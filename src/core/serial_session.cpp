@@ -27,6 +27,7 @@ void SerialSessionConfig::validate() const
   backoff.validate();
   requireNonNegative("data_timeout", data_timeout);
   requireNonNegative("open_grace", open_grace);
+  requirePositive("error_repeat", error_repeat);
   requireInRange("read_timeout", read_timeout, 0.001, 1.0);
   if (data_timeout > 0.0 && data_timeout < read_timeout)
     throw ConfigError("data_timeout", "must be 0 (never) or >= read_timeout");
@@ -120,7 +121,8 @@ double SerialSession::session(Backoff& backoff)
   catch (const SerialError& e)
   {
     const double d = backoff.next();
-    const bool early = Clock::now() - started_ < std::chrono::duration<double>(config_.open_grace);
+    // Before the first connection and within the grace, a missing port is the emulator still starting.
+    const bool early = connections_ == 0 && Clock::now() - started_ < std::chrono::duration<double>(config_.open_grace);
     report(early ? SessionEvent::Waiting : SessionEvent::OpenFailed, e.what() + retryText(d), d);
     return d;
   }

@@ -20,7 +20,7 @@ DcxDriver::DcxDriver(ros::NodeHandle nh, const DcxDriverConfig& config, const Ro
   , input_(nh, config.motion.vehicle, config.motion.cmd_timeout, log_name)
   , dcx_publisher_(nh, frames.base)
   , joints_publisher_(nh, config.motion.vehicle)
-  , logger_(log_name)
+  , logger_(log_name, config.serial.error_repeat)
   , link_([this](const std::string& bytes) { return session_.write(bytes); })
   , session_(config.serial, *this, std::ref(logger_))
 {

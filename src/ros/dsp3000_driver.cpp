@@ -34,7 +34,7 @@ Dsp3000Driver::Dsp3000Driver(ros::NodeHandle nh, const Dsp3000DriverConfig& conf
   : config_(config)
   , log_name_(log_name)
   , publisher_(nh, GyroPublisherConfig{ frames.frame(config.link) })
-  , logger_(log_name)
+  , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
 {
   session_.start();

@@ -24,7 +24,7 @@ NmeaGpsDriver::NmeaGpsDriver(ros::NodeHandle nh, const NmeaGpsDriverConfig& conf
   , log_name_(log_name)
   , publisher_(nh, GpsPublisherConfig{ frames.frame(config.link) })
   , combiner_(config.combiner)
-  , logger_(log_name)
+  , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
 {
   session_.start();

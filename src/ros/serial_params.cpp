@@ -20,6 +20,7 @@ SerialSessionConfig readSerialSessionConfig(const ros::NodeHandle& pnh, int defa
   readParam(pnh, "retry_factor", c.backoff.retry_factor);
   readParam(pnh, "data_timeout", c.data_timeout);
   readParam(pnh, "open_grace", c.open_grace);
+  readParam(pnh, "error_repeat", c.error_repeat);
   c.validate();
   return c;
 }

@@ -68,7 +68,7 @@ SickLmsDriver::SickLmsDriver(ros::NodeHandle nh, const SickLmsDriverConfig& conf
   , frame_id_(frames.frame(config.link))
   , publisher_(nh, LaserPublisherConfig{})
   , parser_(fromSensor())
-  , logger_(log_name)
+  , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
 {
   session_.start();

@@ -35,7 +35,7 @@ SonarDriver::SonarDriver(ros::NodeHandle nh, const SonarDriverConfig& config, co
   , log_name_(log_name)
   , publisher_(nh, SonarPublisherConfig{ sonarFrameIds(frames, config.count), config.field_of_view,
                                          config.range_min, config.range_max })
-  , logger_(log_name)
+  , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
 {
   session_.start();

@@ -29,9 +29,13 @@ struct SerialSessionConfig
   BackoffConfig backoff;      ///< `retry_initial`, `retry_max`, `retry_factor`
   double data_timeout = 2.0;  ///< s without a byte before the line counts as dead and is reopened; 0 = never
   double read_timeout = 0.05; ///< s per blocking read; the line is "idle" after this long without bytes
-  /// s after start() during which a port that cannot be opened is expected (an emulator still
-  /// starting, in hil.launch): reported as Waiting rather than OpenFailed; 0 on the vehicle.
+  /// s after start() during which, until the first connection, a port that cannot be opened is
+  /// expected (an emulator still starting, in hil.launch): reported as Waiting rather than
+  /// OpenFailed; 0 on the vehicle.
   double open_grace = 0.0;
+  /// s between two log lines about the same failure repeating (the first is always logged); the
+  /// session itself does not use it, its logger does.
+  double error_repeat = 30.0;
 
   /// Throws ConfigError naming the first offending parameter.
   void validate() const;

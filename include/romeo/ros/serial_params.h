@@ -1,7 +1,7 @@
 // The serial-line parameters of the hardware drivers and the emulators, and how a driver logs what
 // happens on its line.
 //   driver:   port (path), baud, retry_initial, retry_max, retry_factor (s, s, -), data_timeout (s),
-//             open_grace (s)
+//             open_grace, error_repeat (s)
 //   emulator: port (the symlink it creates: the driver's port), baud, queue_limit
 #ifndef ROMEO_ROS_SERIAL_PARAMS_H
 #define ROMEO_ROS_SERIAL_PARAMS_H
