@@ -37,9 +37,11 @@ EmulatedPort::EmulatedPort(const EmulatedPortConfig& config, Receiver receiver)
 
 EmulatedPort::~EmulatedPort()
 {
+  // Both threads call back into this object (the writer's sink reads writer_->baud()): stop them
+  // while everything they use still exists.
   stop_ = true;
   reader_.join();
-  writer_.reset();  // joins the writer before the terminal goes
+  writer_->stop();
   close();
 }
 
@@ -59,8 +61,7 @@ void EmulatedPort::close()
     std::lock_guard<std::mutex> lock(mutex_);
     old = std::move(pty_);
   }
-  if (writer_)
-    writer_->clear();
+  writer_->clear();
   if (old && !config_.port.empty())
     removeSymlinkTo(config_.port, old->slavePath());
   // `old` closes the master here: the host's next read sees the hang-up.

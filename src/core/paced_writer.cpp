@@ -24,13 +24,19 @@ PacedWriter::PacedWriter(Sink sink, int baud, std::size_t queue_limit)
 
 PacedWriter::~PacedWriter()
 {
+  stop();
+}
+
+void PacedWriter::stop()
+{
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
     queue_.clear();
   }
   wake_.notify_all();
-  thread_.join();
+  if (thread_.joinable())
+    thread_.join();
 }
 
 bool PacedWriter::push(std::string bytes, int baud_after)

@@ -14,6 +14,11 @@ EmulatedLine::EmulatedLine(ros::NodeHandle pnh, const EmulatedPortConfig& config
   connected_srv_ = pnh_.advertiseService("connected", &EmulatedLine::connectedCb, this);
 }
 
+EmulatedLine::~EmulatedLine()
+{
+  connected_srv_.shutdown();  // no service call may arrive while the port goes
+}
+
 void EmulatedLine::announce()
 {
   const std::string slave = port_.slavePath();

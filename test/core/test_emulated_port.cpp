@@ -187,6 +187,26 @@ TEST_F(EmulatedPortTest, UnplugAndPlugInAgain)
   (void)first;
 }
 
+TEST_F(EmulatedPortTest, DestroyedWhileWritingAndReading)
+{
+  // The writer's sink and the reader call back into the port: destroying it mid-message must stop
+  // them first (a nodelet unloaded while its emulator talks). Many rounds, to meet the race.
+  for (int round = 0; round < 40; ++round)
+  {
+    SerialPort host;
+    {
+      EmulatedPort device(config(115200), received_.receiver());
+      device.open();
+      host.open(link_, 115200);
+      ASSERT_TRUE(waitUntil([&] { return device.listening(); }, 1.0));
+      device.send(std::string(2000, 'x'));
+      host.write("RRR", 1.0);
+      ASSERT_TRUE(waitUntil([&] { return device.stats().bytes_sent > 0; }, 1.0));
+    }
+    host.close();
+  }
+}
+
 TEST_F(EmulatedPortTest, NeverReplacesARealFile)
 {
   const int fd = ::open(link_.c_str(), O_CREAT | O_WRONLY, 0644);

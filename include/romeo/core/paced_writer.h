@@ -34,6 +34,8 @@ public:
   PacedWriter(Sink sink, int baud, std::size_t queue_limit);
   /// Stops the thread (within one slice) and drops what is queued.
   ~PacedWriter();
+  /// The same, ahead of destruction: the sink is not called after stop() returns. Idempotent.
+  void stop();
   PacedWriter(const PacedWriter&) = delete;
   PacedWriter& operator=(const PacedWriter&) = delete;
 

@@ -24,6 +24,7 @@ public:
   /// Throws SerialError when the pseudo-terminal or the symlink cannot be made.
   EmulatedLine(ros::NodeHandle pnh, const EmulatedPortConfig& config, EmulatedPort::Receiver receiver,
                const std::string& log_name, const std::string& device);
+  ~EmulatedLine();
 
   /// Queues bytes for the driver; warns (at most every 5 s) when a message had to be dropped.
   void send(std::string bytes, int baud_after = 0);
@@ -40,10 +41,10 @@ private:
   ros::NodeHandle pnh_;
   EmulatedPortConfig config_;
   std::string log_name_, device_;
-  EmulatedPort port_;
   std::mutex log_mutex_;
   LogThrottle drop_log_{ 5.0 };
   ros::ServiceServer connected_srv_;
+  EmulatedPort port_;  ///< last: its threads are joined before anything they may use goes away
 };
 
 }  // namespace romeo
