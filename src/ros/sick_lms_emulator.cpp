@@ -60,12 +60,18 @@ void SickLmsEmulator::requests(const char* data, std::size_t size)
 
 void SickLmsEmulator::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  if (!model_.due(*msg))
+  // A scan falls due at each epoch; the sensor sends its latest scan as soon as the line is free, so
+  // one that falls due while the last is still on the wire goes out at the first step after.
+  if (model_.due(*msg))
+    pending_ = true;
+  if (!pending_)
     return;
   std::lock_guard<std::mutex> lock(mutex_);
-  // Nobody listening or output off: no casting. Still transmitting the last scan: the sensor skips
-  // this one, as the real one does when the line is slower than its mirror.
-  if (!device_.streaming() || !line_.listening() || line_.busy())
+  if (line_.busy() && device_.streaming())
+    return;
+  pending_ = false;
+  // Nobody listening or output off: no casting.
+  if (!device_.streaming() || !line_.listening())
     return;
   const LaserConfig& l = model_.laser();
   if (l.beams != device_.valueCount() || std::fabs(l.angle_max - 0.5 * device_.angle() * M_PI / 180.0) > 1e-9)

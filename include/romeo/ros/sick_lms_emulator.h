@@ -2,9 +2,9 @@
 // and answers the host's telegrams as the sensor does (SickLmsDevice: ACK + reply, baud changes after
 // the reply, variant, units, continuous output). While continuous output is on and a driver listens,
 // each scan the LaserTruthModel casts (the simulator's laser model on ground_truth, with the variant
-// the host set) goes out as a 0xB0 telegram paced at the line's rate. Like the sensor, it skips a
-// scan that falls due while the previous one is still on the wire: at 38400 baud a 361-value scan
-// takes 0.19 s, so 10 Hz epochs give 5 scans/s.
+// the host set) goes out as a 0xB0 telegram paced at the line's rate. Like the sensor, it sends its
+// latest scan as soon as the line is free: at 38400 baud a 361-value scan takes 0.19 s, so the 10 Hz
+// epochs give about 5 scans/s, each cast when it is sent.
 #ifndef ROMEO_ROS_SICK_LMS_EMULATOR_H
 #define ROMEO_ROS_SICK_LMS_EMULATOR_H
 
@@ -56,6 +56,7 @@ private:
   sick_lms::FrameParser parser_;
   LaserTruthModel model_;
   std::vector<float> ranges_;
+  bool pending_ = false;  ///< a scan fell due and waits for the line (ROS thread only)
   EmulatedLine line_;
   ros::Subscriber truth_sub_;
 };
