@@ -66,6 +66,7 @@ add_library(romeo_core
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
   src/core/sample_clock.cpp
+  src/core/step_grid.cpp
   # device protocols
   src/core/dcx_controller.cpp
   src/core/dcx_link.cpp

@@ -54,6 +54,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   , dcx_sensor_(config.dcx, config.vehicle, config.seed)
   , dcx_publisher_(nh, frames.base)
   , joints_publisher_(nh, config.vehicle)
+  , grid_(std::llround(config.step_period * 1e9), kMaxCatchUp)
 {
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 10);
   timer_ = nh.createTimer(ros::Duration(config_.step_period), &MotionSimulator::timerCb, this);
@@ -61,9 +62,19 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
 
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
 {
-  // dt is the configured step, never a clock difference, so a run replays identically; the stamp
-  // is the tick's expected time, which advances by exactly one step per tick.
-  const ros::Time stamp = event.current_expected;
+  // Every step due by this tick (StepGrid: a timer that fell behind skipped some), so the physics
+  // keeps to the clock the commands are timed by.
+  for (const std::int64_t ns : grid_.due(static_cast<std::int64_t>(event.current_expected.toNSec())))
+  {
+    ros::Time stamp;
+    stamp.fromNSec(static_cast<std::uint64_t>(ns));
+    step(stamp);
+  }
+}
+
+void MotionSimulator::step(const ros::Time& stamp)
+{
+  // dt is the configured step, never a clock difference, so a run replays identically.
   const double distance_before = model_.state().distance;
   model_.step(input_.reference(stamp.toSec()), config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);

@@ -1,5 +1,6 @@
 // The topic contract (contract.test): sim.launch and hil.launch are started in turn as robot 21 (each
-// in its own process group, against this test's master) and driven by the same command sequence. The
+// in its own process group, against this test's master) and driven by the same command sequence
+// (1.5 m/s at 0.1 1/m until odom has turned 0.6 rad, then nothing: the watchdog stops it). The
 // two must expose the same topics with the same types, one publisher each, the same inputs, the same
 // frame ids on every message and the same tf edges, leaving out what is simulation-only
 // (ground_truth, the hil/ plumbing, /clock, /world_markers and GroundTruthTf's map -> odom); and they
@@ -26,9 +27,11 @@ namespace
 {
 
 const std::string kNs = "/romeo21";
-constexpr double kSpeed = 1.5, kCurvature = 0.1, kDriveSeconds = 6.0;
-// The command reaches the physics through the DCX line in hil.launch: at most one set-point period
-// (50 ms) later at the start and at the stop, 7.5 cm each at 1.5 m/s. Allowed on top of the noise.
+constexpr double kSpeed = 1.5, kCurvature = 0.1;
+constexpr double kTurn = 0.6;  // rad of odometry heading (6 m of arc) before the commands stop
+// In hil.launch the stop reaches the physics later: odom comes back through the DCX line, and the
+// stop goes out with the next set-point (50 ms) and its line time, 10 cm at most at 1.5 m/s.
+// Allowed on top of the noise.
 constexpr double kTimingAllowance = 0.2;  // m
 
 bool simulationOnly(const std::string& topic)
@@ -90,8 +93,12 @@ Contract observe(const std::string& launch)
       m.curvature = kCurvature;
       cmd.publish(m);
     });
-    romeo_test::spinFor(kDriveSeconds);  // the command sequence itself, not a wait for state
+    // Closed loop, as a guidance node would drive: until the vehicle's own odometry has turned
+    // kTurn. A time-based sequence would compare how real-time each run's physics kept up on a
+    // loaded machine (the simulator's timer skips steps it falls behind on), not the two paths.
+    const bool turned = waitFor([&] { return romeo_test::yawOf(odom.last()) >= kTurn; }, 30.0);
     drive.stop();
+    EXPECT_TRUE(turned) << "the vehicle did not turn " << kTurn << " rad";
     discover();
     EXPECT_TRUE(waitFor([&] { return std::fabs(truth.last().twist.twist.linear.x) < 0.005; }, 15.0))
         << "the vehicle did not stop";

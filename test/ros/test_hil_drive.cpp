@@ -2,7 +2,8 @@
 // emulator (dcx, odom and the true pose follow it; the driver's watchdog stops the vehicle); every
 // public topic has exactly one publisher, the driver's; each sensor topic comes at its line-limited
 // rate with sane values: the GPS within 5 sigma of the true antenna, the gyro near the true yaw rate,
-// 361-beam scans and eight sonars with REP-117 values, strictly increasing dcx stamps.
+// 361-beam scans and eight sonars with REP-117 values, strictly increasing dcx stamps; and the busy
+// manager's physics loses no step.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -106,6 +107,7 @@ TEST_F(HilDrive, CommandToSensorsThroughTheHardwarePath)
   scan_.clear();
   for (auto& s : sonars_)
     s->clear();
+  truth_.clear();
   romeo_test::spinFor(4.0);  // observe while driving: rates and values
 
   EXPECT_NEAR(rateOf(dcx_, 3.0), 20.0, 1.5);
@@ -118,6 +120,17 @@ TEST_F(HilDrive, CommandToSensorsThroughTheHardwarePath)
   EXPECT_NEAR(rateOf(scan_, 3.0), 5.0, 0.7);
   for (auto& s : sonars_)
     EXPECT_NEAR(rateOf(*s, 3.0), 10.0, 1.0);
+
+  // The physics kept to the clock: consecutive ground_truth messages (seq + 1; a gap in seq is this
+  // node missing messages) are one 10 ms step apart. A loaded manager's timer skips ticks; the
+  // simulator makes them up.
+  const auto& t = truth_.msgs();
+  ASSERT_GT(t.size(), 300u);
+  int lost = 0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i]->header.seq == t[i - 1]->header.seq + 1)
+      lost += std::fabs((t[i]->header.stamp - t[i - 1]->header.stamp).toSec() - 0.01) > 1e-6;
+  EXPECT_EQ(lost, 0) << "ground_truth stamps jump between consecutive messages: physics steps lost";
 
   // dcx: the measured speed follows the truth; stamps strictly increasing (the controller's clock).
   ASSERT_GT(dcx_.msgs().size(), 40u);

@@ -1,5 +1,6 @@
 // ROS side of the seed's control thread. Every step_period (the simulation's heartbeat) it steps the
-// vehicle model with the guarded reference and publishes the true pose; every control_period it
+// vehicle model with the guarded reference and publishes the true pose (a step the timer skipped on a
+// loaded machine is made up at the next tick); every control_period it
 // publishes the DCX data and the joint states. Sensor simulators take their timing from the
 // ground_truth stamps, so the whole vehicle follows this one clock.
 // Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out). In
@@ -16,6 +17,7 @@
 #include "romeo/core/ackermann.h"
 #include "romeo/core/dcx_sensor.h"
 #include "romeo/core/motion_config.h"
+#include "romeo/core/step_grid.h"
 #include "romeo/core/vehicle_model.h"
 #include "romeo/ros/command_input.h"
 #include "romeo/ros/dcx_publisher.h"
@@ -38,7 +40,12 @@ public:
 
 private:
   void timerCb(const ros::TimerEvent& event);
+  /// One physics step ending at stamp, with its dcx/joint_states (every control period) and truth.
+  void step(const ros::Time& stamp);
   void publishTruth(const ros::Time& stamp);
+
+  /// Most skipped timer ticks made up in one callback (1 s of 0.01 s steps); more is a new clock.
+  static constexpr std::int64_t kMaxCatchUp = 100;
 
   MotionConfig config_;
   RobotFrames frames_;
@@ -51,6 +58,7 @@ private:
 
   DcxPublisher dcx_publisher_;
   JointStatesPublisher joints_publisher_;
+  StepGrid grid_;  ///< which steps each timer tick is due
   ros::Publisher truth_pub_;
   ros::Timer timer_;
 };
