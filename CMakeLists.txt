@@ -9,8 +9,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
-  std_msgs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros urdf std_srvs rosgraph_msgs tf2_msgs topic_tools)
+  std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  tf2 tf2_ros urdf rosgraph_msgs tf2_msgs topic_tools)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
@@ -26,7 +26,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES romeo_core romeo_ros
-  CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
+  CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
                  visualization_msgs tf2 tf2_ros urdf
   DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
@@ -70,21 +70,35 @@ add_library(romeo_core
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
   src/core/sample_clock.cpp
+  src/core/step_grid.cpp
   # display and teleop support
   src/core/path_buffer.cpp
   src/core/teleop_keys.cpp
   # device protocols
+  src/core/dcx_controller.cpp
   src/core/dcx_link.cpp
   src/core/dcx_protocol.cpp
   src/core/dsp3000.cpp
+  src/core/dsp3000_device.cpp
   src/core/nmea_encode.cpp
   src/core/nmea_fields.cpp
   src/core/nmea_fix.cpp
+  src/core/nmea_gnss.cpp
   src/core/nmea_parse.cpp
   src/core/nmea_splitter.cpp
   src/core/sick_lms.cpp
   src/core/sick_lms_commands.cpp
-  src/core/sonar_line.cpp)
+  src/core/sick_lms_device.cpp
+  src/core/sick_lms_startup.cpp
+  src/core/sonar_line.cpp
+  # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
+  src/core/backoff.cpp
+  src/core/device_clock.cpp
+  src/core/emulated_port.cpp
+  src/core/paced_writer.cpp
+  src/core/pseudo_terminal.cpp
+  src/core/serial_port.cpp
+  src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
                                               ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES} ${GeographicLib_LIBRARIES} Threads::Threads)
@@ -92,24 +106,45 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
+  src/ros/command_input.cpp
   src/ros/command_player.cpp
+  src/ros/dcx_driver.cpp
+  src/ros/dcx_emulator.cpp
+  src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/dsp3000_driver.cpp
+  src/ros/dsp3000_emulator.cpp
+  src/ros/emulated_line.cpp
   src/ros/fleet_spawner.cpp
   src/ros/gps_publisher.cpp
   src/ros/gps_simulator.cpp
+  src/ros/gps_truth_model.cpp
   src/ros/ground_truth_tf.cpp
   src/ros/gyro_publisher.cpp
   src/ros/gyro_simulator.cpp
+  src/ros/gyro_truth_model.cpp
+  src/ros/joint_states_publisher.cpp
   src/ros/joint_tf.cpp
+  src/ros/laser_publisher.cpp
   src/ros/laser_simulator.cpp
+  src/ros/laser_truth_model.cpp
   src/ros/motion_simulator.cpp
+  src/ros/nmea_gps_driver.cpp
+  src/ros/nmea_gps_emulator.cpp
   src/ros/params.cpp
   src/ros/path_recorder.cpp
   src/ros/sensor_seed.cpp
+  src/ros/serial_params.cpp
+  src/ros/sick_lms_driver.cpp
+  src/ros/sick_lms_emulator.cpp
   src/ros/sim_clock.cpp
+  src/ros/sonar_driver.cpp
+  src/ros/sonar_emulator.cpp
+  src/ros/sonar_publisher.cpp
   src/ros/sonar_simulator.cpp
-  src/ros/truth_feed.cpp
+  src/ros/sonar_truth_model.cpp
   src/ros/teleop.cpp
+  src/ros/truth_feed.cpp
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp
@@ -121,6 +156,7 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
+  # simulation
   src/nodelets/command_player_nodelet.cpp
   src/nodelets/gps_simulator_nodelet.cpp
   src/nodelets/ground_truth_tf_nodelet.cpp
@@ -132,7 +168,19 @@ add_library(romeo_nodelets
   src/nodelets/odometry_nodelet.cpp
   src/nodelets/path_recorder_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
-  src/nodelets/world_markers_nodelet.cpp)
+  src/nodelets/world_markers_nodelet.cpp
+  # hardware drivers (serial ports)
+  src/nodelets/dcx_driver_nodelet.cpp
+  src/nodelets/dsp3000_driver_nodelet.cpp
+  src/nodelets/nmea_gps_driver_nodelet.cpp
+  src/nodelets/sick_lms_driver_nodelet.cpp
+  src/nodelets/sonar_driver_nodelet.cpp
+  # device emulators (pseudo-terminals), for hil.launch
+  src/nodelets/dcx_emulator_nodelet.cpp
+  src/nodelets/dsp3000_emulator_nodelet.cpp
+  src/nodelets/nmea_gps_emulator_nodelet.cpp
+  src/nodelets/sick_lms_emulator_nodelet.cpp
+  src/nodelets/sonar_emulator_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
 target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
 

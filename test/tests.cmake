@@ -10,6 +10,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_odometry_integrator.cpp
+  test/core/test_step_grid.cpp
   test/core/test_vehicle_model.cpp)
 target_link_libraries(romeo_core_tests romeo_core gtest_main)
 target_compile_options(romeo_core_tests PRIVATE ${ROMEO_WARNINGS})
@@ -24,9 +25,11 @@ target_compile_options(romeo_sensor_model_tests PRIVATE ${ROMEO_WARNINGS})
 
 catkin_add_gtest(romeo_codec_tests
   test/core/test_dcx_protocol.cpp
+  test/core/test_device_emulation.cpp
   test/core/test_dsp3000.cpp
   test/core/test_nmea.cpp
   test/core/test_nmea_encode.cpp
+  test/core/test_nmea_gnss.cpp
   test/core/test_sick_lms.cpp
   test/core/test_sonar_line.cpp)
 target_link_libraries(romeo_codec_tests romeo_core gtest_main)
@@ -34,6 +37,14 @@ target_compile_options(romeo_codec_tests PRIVATE ${ROMEO_WARNINGS})
 # A real receiver's output (GPSD regression logs, BSD terms): see test/data/nmea/README.md.
 target_compile_definitions(romeo_codec_tests PRIVATE
   ROMEO_GARMIN_LOG="${PROJECT_SOURCE_DIR}/test/data/nmea/garmin17n.log")
+
+# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection (no master) ---
+catkin_add_gtest(romeo_serial_tests
+  test/core/test_emulated_port.cpp
+  test/core/test_line_timing.cpp
+  test/core/test_paced_writer.cpp)
+target_link_libraries(romeo_serial_tests romeo_core gtest_main)
+target_compile_options(romeo_serial_tests PRIVATE ${ROMEO_WARNINGS})
 
 # --- every launch file parses ---
 roslaunch_add_file_check(launch)
@@ -73,7 +84,8 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
-          fleet_see_each_other bad_fleet determinism sim_time two_managers)
+          fleet_see_each_other bad_fleet determinism sim_time two_managers
+          hil_drive hil_reconnect hw_missing_port)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -91,6 +103,11 @@ target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop
 target_link_libraries(test_teleop util)
 add_dependencies(test_teleop teleop)
 
+# The topic contract: sim.launch and hil.launch in turn, compared (one test node starts both).
+add_rostest_gtest(test_contract test/ros/contract.test test/ros/test_contract.cpp test/ros/contract_probe.cpp)
+target_link_libraries(test_contract romeo_ros)
+add_dependencies(test_contract romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+
 # hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
 foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
              sonar/0:10:0.5 sonar/1:10:0.5 sonar/2:10:0.5 sonar/3:10:0.5
@@ -107,8 +124,8 @@ foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
 endforeach()
 
 # --- ROS-layer helpers that need no master ---
-catkin_add_gtest(romeo_ros_unit_tests test/ros/test_path_messages.cpp test/ros/test_sensor_messages.cpp
-                 test/ros/test_urdf_mount.cpp)
+catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
+                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
 

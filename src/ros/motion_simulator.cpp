@@ -1,16 +1,10 @@
 #include "romeo/ros/motion_simulator.h"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <functional>
-
 
 #include <nav_msgs/Odometry.h>
-#include <sensor_msgs/JointState.h>
 #include <tf2/LinearMath/Quaternion.h>
 
-#include "romeo/DcxState.h"
 #include "romeo/core/fleet_registry.h"
 #include "romeo/core/kinematics.h"
 #include "romeo/ros/queue_call.h"
@@ -18,12 +12,6 @@
 
 namespace romeo
 {
-namespace
-{
-// Commands stamped further ahead than this are refused: a clock that far off is a fault, not a plan.
-constexpr double kMaxScheduleAhead = 10.0;  // s
-constexpr std::size_t kMaxScheduled = 1000;
-}  // namespace
 
 MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
 {
@@ -64,25 +52,24 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   , frames_(frames)
   , log_name_(log_name)
   , model_(config.vehicle, config.initial_pose)
-  , guard_(config.vehicle, config.cmd_timeout)
+  , input_(nh, config.vehicle, config.cmd_timeout, log_name)
   , dcx_sensor_(config.dcx, config.vehicle, config.seed)
-  , barrier_(log_name, StepBarrier::Role::Producer, nh.getNamespace())
+  , dcx_publisher_(nh, frames.base)
+  , joints_publisher_(nh, config.vehicle)
+  , grid_(std::llround(config.step_period * 1e9), kMaxCatchUp)
+  , queue_(nh.getCallbackQueue())
   , body_(FleetRegistry::instance().add(robot_id, body.min, body.max))
+  , barrier_(log_name, StepBarrier::Role::Producer, nh.getNamespace())
 {
   // The start pose, at the current time, so that sensors due before the first step have a truth.
   const StepBarrier& barrier = StepBarrier::instance();
   postTruth(barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now());
   // Outgoing queues hold about a second: a subscriber in another process that stalls briefly while the
   // simulation runs faster than real time must not lose messages.
-  dcx_pub_ = nh.advertise<DcxState>("dcx", 50);
   truth_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth", 200);
-  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 50);
-  cmd_sub_ = nh.subscribe("cmd", 100, &MotionSimulator::cmdCb, this, ros::TransportHints().tcpNoDelay());
   // On its own (wall time, or a clock from another process) the model follows a ROS timer; with a
-  // romeo/SimClock in this manager, the clock hands every tick to this nodelet's queue instead, so that
-  // no step is ever skipped or merged at any real-time factor.
+  // romeo/SimClock in this manager, the clock hands every tick to this nodelet's queue instead.
   timer_ = nh.createTimer(ros::Duration(config_.step_period), &MotionSimulator::timerCb, this);
-  queue_ = nh.getCallbackQueue();
   barrier_.onTick([this](double t) {
     const ros::Time stamp(t);
     queueCall(queue_, reinterpret_cast<std::uint64_t>(this), [this, stamp] {
@@ -102,67 +89,25 @@ MotionSimulator::~MotionSimulator()
   queue_->removeByID(reinterpret_cast<std::uint64_t>(this));
 }
 
-void MotionSimulator::cmdCb(const DriveCommand::ConstPtr& msg)
-{
-  // Under the in-process clock its exact time; /clock (and so ros::Time::now()) may be thinned out.
-  const StepBarrier& barrier = StepBarrier::instance();
-  const ros::Time now = barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now();
-  if (!msg->header.stamp.isZero() && msg->header.stamp > now)
-  {
-    if ((msg->header.stamp - now).toSec() > kMaxScheduleAhead || scheduled_.size() >= kMaxScheduled)
-    {
-      ROS_ERROR_THROTTLE(1.0, "[%s] refused a command stamped %.3f s ahead (at most %.0f s, %zu queued)",
-                         log_name_.c_str(), (msg->header.stamp - now).toSec(), kMaxScheduleAhead, scheduled_.size());
-      return;
-    }
-    auto at = std::upper_bound(scheduled_.begin(), scheduled_.end(), msg->header.stamp,
-                               [](const ros::Time& t, const DriveCommand::ConstPtr& c) { return t < c->header.stamp; });
-    scheduled_.insert(at, msg);
-    return;
-  }
-  apply(now.toSec(), *msg);
-}
-
-void MotionSimulator::apply(double t, const DriveCommand& cmd)
-{
-  const CommandResult r = guard_.submit(t, cmd.speed, cmd.curvature);
-  if (r.verdict == CommandVerdict::RejectedNonFinite)
-  {
-    ROS_ERROR_THROTTLE(1.0, "[%s] rejected a non-finite command (speed %f, curvature %f): ignored", log_name_.c_str(),
-                       cmd.speed, cmd.curvature);
-  }
-  else if (r.verdict == CommandVerdict::Clamped)
-  {
-    ROS_WARN_THROTTLE(1.0, "[%s] command (speed %.3f m/s, curvature %.4f 1/m) limited to (%.3f, %.4f)",
-                      log_name_.c_str(), cmd.speed, cmd.curvature, r.clamped.reference.speed,
-                      r.clamped.reference.curvature);
-  }
-}
-
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
 {
   if (StepBarrier::instance().claimed())
     return;  // an in-process SimClock drives the steps
-  // The tick's expected time advances by exactly one step per tick.
-  step(event.current_expected);
+  // Every step due by this tick (StepGrid: a timer that fell behind skipped some), so the physics
+  // keeps to the clock the commands are timed by.
+  for (const std::int64_t ns : grid_.due(static_cast<std::int64_t>(event.current_expected.toNSec())))
+  {
+    ros::Time stamp;
+    stamp.fromNSec(static_cast<std::uint64_t>(ns));
+    step(stamp);
+  }
 }
 
 void MotionSimulator::step(const ros::Time& stamp)
 {
   // dt is the configured step, never a clock difference, so a run replays identically.
-  const double t = stamp.toSec();
-  while (!scheduled_.empty() && scheduled_.front()->header.stamp <= stamp)
-  {
-    apply(scheduled_.front()->header.stamp.toSec(), *scheduled_.front());
-    scheduled_.pop_front();
-  }
-  const bool timed_out = guard_.timedOut(t);
-  if (timed_out && !was_timed_out_)
-    ROS_WARN("[%s] no valid command for %.2f s: stopping", log_name_.c_str(), config_.cmd_timeout);
-  was_timed_out_ = timed_out;
-
   const double distance_before = model_.state().distance;
-  model_.step(guard_.reference(t), config_.step_period);
+  model_.step(input_.reference(stamp.toSec()), config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);
   // Other nodelets (casters of other vehicles, ground_truth_tf) read the truth from the registry: it is
   // posted before anything is published.
@@ -171,33 +116,11 @@ void MotionSimulator::step(const ros::Time& stamp)
   if (++steps_since_control_ >= config_.stepsPerControl())
   {
     steps_since_control_ = 0;
-    publishControl(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+    dcx_publisher_.publish(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
+    joints_publisher_.publish(stamp, model_.state().curvature, wheel_spin_);
   }
   publishTruth(stamp);
   barrier_.report(stamp);
-}
-
-void MotionSimulator::publishControl(const ros::Time& stamp, const DcxMeasurement& m)
-{
-  const VehicleState& s = model_.state();
-  DcxState::Ptr dcx(new DcxState);
-  dcx->header.stamp = stamp;
-  dcx->header.frame_id = frames_.base;
-  dcx->speed = m.speed;
-  dcx->curvature = m.curvature;
-  dcx->steering_angle = m.steering_angle;
-  dcx->traction_ticks = m.traction_ticks;
-  dcx->steering_ticks = m.steering_ticks;
-  dcx_pub_.publish(dcx);
-
-  sensor_msgs::JointState::Ptr joints(new sensor_msgs::JointState);
-  joints->header.stamp = stamp;
-  const SteeringAngles steer = ackermannAngles(config_.vehicle, s.curvature);
-  joints->name = { "front_left_steering_joint", "front_right_steering_joint", "front_left_wheel_joint",
-                   "front_right_wheel_joint",   "rear_left_wheel_joint",      "rear_right_wheel_joint" };
-  joints->position = { steer.left,           steer.right,          wheel_spin_.front_left,
-                       wheel_spin_.front_right, wheel_spin_.rear_left, wheel_spin_.rear_right };
-  joints_pub_.publish(joints);
 }
 
 void MotionSimulator::postTruth(const ros::Time& stamp)
@@ -215,7 +138,6 @@ void MotionSimulator::postTruth(const ros::Time& stamp)
 void MotionSimulator::publishTruth(const ros::Time& stamp)
 {
   const VehicleState& s = model_.state();
-
   nav_msgs::Odometry::Ptr truth(new nav_msgs::Odometry);
   truth->header.stamp = stamp;
   truth->header.frame_id = frames_.world;

@@ -1,27 +1,31 @@
 // ROS side of the seed's control thread. Every step_period (the simulation's heartbeat) it steps the
-// vehicle model with the guarded reference and publishes the true pose; every control_period it
+// vehicle model with the guarded reference and publishes the true pose (a step the timer skipped on a
+// loaded machine is made up at the next tick); every control_period it
 // publishes the DCX data and the joint states. Sensor simulators take their timing from the
 // ground_truth stamps, so the whole vehicle follows this one clock.
-// Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out).
-// A command stamped in the future (at most kMaxScheduleAhead) takes effect at the first step at or after
-// its stamp, so a scripted sequence replays at exactly the same steps; other commands take effect at
-// the next step.
+// Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out). In
+// hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx), so
+// the vehicle is driven, and measured, through the DCX serial line and its driver.
+// With a romeo/SimClock in the same manager, the clock hands every step to this nodelet directly (the
+// lockstep that makes runs replay) and the ROS timer is stopped. Every step's true pose also goes to the
+// manager's FleetRegistry, where the other vehicles' sensors see this one.
 #ifndef ROMEO_ROS_MOTION_SIMULATOR_H
 #define ROMEO_ROS_MOTION_SIMULATOR_H
 
-#include <deque>
 #include <memory>
 #include <string>
 
 #include <ros/ros.h>
 
-#include "romeo/DriveCommand.h"
 #include "romeo/core/ackermann.h"
-#include "romeo/core/command_guard.h"
 #include "romeo/core/dcx_sensor.h"
 #include "romeo/core/motion_config.h"
+#include "romeo/core/step_grid.h"
 #include "romeo/core/vehicle_model.h"
 #include "romeo/ros/barrier_member.h"
+#include "romeo/ros/command_input.h"
+#include "romeo/ros/dcx_publisher.h"
+#include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/urdf_mount.h"
 
@@ -31,43 +35,43 @@ namespace romeo
 /// Reads every motion parameter (with defaults) from the private node handle; validates it.
 MotionConfig readMotionConfig(const ros::NodeHandle& private_nh);
 
-/// Owns the model, the command guard and the DCX sensor of one vehicle.
+/// Owns the model, the command input (guard) and the DCX sensor of one vehicle.
 class MotionSimulator
 {
 public:
-  /// nh: the robot's namespace (topics); config validated; frames from RobotFrames::read.
-  /// robot_id and body: how the other vehicles' sensors in this manager see this one.
+  /// nh: the robot's namespace (topics); config validated; frames from RobotFrames::read; robot_id and
+  /// body: how the other vehicles' sensors in this manager see this one.
   MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
                   const std::string& log_name, int robot_id, const BodyBox& body);
   ~MotionSimulator();
 
 private:
-  void cmdCb(const DriveCommand::ConstPtr& msg);
-  void apply(double t, const DriveCommand& cmd);
   void timerCb(const ros::TimerEvent& event);
-  /// One physics step ending at stamp, then the outputs.
+  /// One physics step ending at stamp, with its dcx/joint_states (every control period) and truth.
   void step(const ros::Time& stamp);
-  void publishControl(const ros::Time& stamp, const DcxMeasurement& dcx);
   void publishTruth(const ros::Time& stamp);
   void postTruth(const ros::Time& stamp);
+
+  /// Most skipped timer ticks made up in one callback (1 s of 0.01 s steps); more is a new clock.
+  static constexpr std::int64_t kMaxCatchUp = 100;
 
   MotionConfig config_;
   RobotFrames frames_;
   std::string log_name_;
   VehicleModel model_;
-  CommandGuard guard_;
+  CommandInput input_;
   DcxSensor dcx_sensor_;
   WheelSpin wheel_spin_;
-  bool was_timed_out_ = true;
   int steps_since_control_ = 0;
-  std::deque<DriveCommand::ConstPtr> scheduled_;  ///< future-stamped commands, by stamp
-  BarrierMember barrier_;
 
-  ros::Subscriber cmd_sub_;
-  ros::Publisher dcx_pub_, truth_pub_, joints_pub_;
+  DcxPublisher dcx_publisher_;
+  JointStatesPublisher joints_publisher_;
+  StepGrid grid_;  ///< which steps each timer tick is due
+  ros::Publisher truth_pub_;
   ros::Timer timer_;
   ros::CallbackQueueInterface* queue_;
   int body_;  ///< handle in the FleetRegistry
+  BarrierMember barrier_;
 };
 
 }  // namespace romeo
