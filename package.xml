@@ -27,7 +27,6 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>urdf</depend>
-  <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_msgs</depend>
   <depend>topic_tools</depend>

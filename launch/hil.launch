@@ -19,6 +19,7 @@
   <arg name="gyro" default="true"/>
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="paths" default="true"/>            <!-- display support, as in sim.launch: path/* for rviz -->
   <arg name="port_dir" default="/tmp"/>         <!-- where the emulators' port symlinks go -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
@@ -41,7 +42,15 @@
       <remap from="joint_states" to="hil/joint_states"/>
     </node>
     <node if="$(arg truth_tf)" pkg="nodelet" type="nodelet" name="ground_truth_tf"
-          args="load romeo/GroundTruthTf manager" output="screen"/>
+          args="load romeo/GroundTruthTf manager" output="screen">
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
+    <node if="$(arg paths)" pkg="nodelet" type="nodelet" name="path_recorder"
+          args="load romeo/PathRecorder manager" output="screen">
+      <rosparam file="$(find romeo)/config/gps.yaml" command="load"/>
+      <rosparam file="$(find romeo)/config/paths.yaml" command="load"/>
+      <param name="robot_id" type="int" value="$(arg robot_id)"/>
+    </node>
   </group>
 
   <include file="$(find romeo)/launch/emulators.launch">
@@ -72,8 +81,9 @@
     <arg name="sonar_port" value="$(arg port_dir)/$(arg ns)_sonar"/>
   </include>
 
-  <node if="$(arg world_markers)" pkg="nodelet" type="nodelet" name="world_markers"
-        args="load romeo/WorldMarkers $(arg ns)/manager" output="screen">
+  <!-- In the vehicle's namespace, as in sim.launch: /romeo<id>/world_markers. -->
+  <node if="$(arg world_markers)" ns="$(arg ns)" pkg="nodelet" type="nodelet" name="world_markers"
+        args="load romeo/WorldMarkers manager" output="screen">
     <param name="world" value="$(arg world)"/>
   </node>
 </launch>
