@@ -50,6 +50,7 @@ add_library(romeo_core
   src/core/vehicle_model.cpp
   # world and casting
   src/core/cast_scene.cpp
+  src/core/castray_reference.cpp
   src/core/laser_scanner.cpp
   src/core/occupancy_map.cpp
   src/core/octree_builder.cpp

@@ -16,6 +16,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "romeo/core/castray_reference.h"
 #include "romeo/core/random.h"
 #include "romeo/core/ray_caster.h"
 #include "romeo/core/world.h"
@@ -33,38 +34,12 @@ double seconds(Clock::time_point a, Clock::time_point b)
   return std::chrono::duration<double>(b - a).count();
 }
 
-// A ray in both representations. castRay takes floats and normalises the direction itself; we get
-// exactly the float-normalised direction it will use, so both trace the same line.
-struct Ray
-{
-  octomap::point3d origin_f, dir_f;
-  Eigen::Vector3d origin, dir;
-};
-
-// GCC 12.2 at -O2 can fold a double -> float -> double round trip into the original double (an SLP
-// vectoriser bug seen in exactly this function); a volatile float pins the rounded value.
-float toFloat(double x)
-{
-  volatile float f = static_cast<float>(x);
-  return f;
-}
-
-Ray makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d)
-{
-  Ray r;
-  const float ox = toFloat(o.x()), oy = toFloat(o.y()), oz = toFloat(o.z());
-  r.origin_f = octomap::point3d(ox, oy, oz);
-  r.dir_f = octomap::point3d(toFloat(d.x()), toFloat(d.y()), toFloat(d.z()));
-  const octomap::point3d used = r.dir_f.normalized();
-  r.origin = Eigen::Vector3d(ox, oy, oz);
-  r.dir = Eigen::Vector3d(used.x(), used.y(), used.z());
-  return r;
-}
+using romeo::ReferenceRay;
 
 struct Workload
 {
   std::string name;
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   double max_range;
 };
 
@@ -87,20 +62,6 @@ std::vector<Pose> freePoses(const romeo::RayCaster& caster, romeo::Rng& rng, int
       poses.push_back(Pose{ xy, yaw });
   }
   return poses;
-}
-
-// Range to where the ray enters the axis-aligned voxel at `center` (slab test).
-double entryRange(const Ray& r, const Eigen::Vector3d& center, double res)
-{
-  double t0 = 0.0;
-  for (int a = 0; a < 3; ++a)
-    if (r.dir[a] != 0.0)
-    {
-      const double ta = (center[a] - 0.5 * res - r.origin[a]) / r.dir[a];
-      const double tb = (center[a] + 0.5 * res - r.origin[a]) / r.dir[a];
-      t0 = std::max(t0, std::min(ta, tb));
-    }
-  return t0;
 }
 
 // Runs f(begin, end, thread) over [0, n) on `threads` threads; chunks of 512 rays are dealt out
@@ -129,28 +90,20 @@ double parallel(std::size_t n, unsigned threads, const std::function<void(std::s
 void run(const Workload& w, const octomap::OcTree& tree, const romeo::RayCaster& caster, unsigned cores, bool verbose)
 {
   const std::size_t n = w.rays.size();
-  const double res = tree.getResolution();
-  const double diag = std::sqrt(3.0) * res;
   std::vector<char> ref_hit(n);
   std::vector<octomap::OcTreeKey> ref_key(n);
   std::vector<double> ref_range(n);
   std::vector<romeo::RayHit> ours(n);
   std::vector<double> sink(cores, 0.0);
 
-  // Reference: castRay with max range + one diagonal (it tests voxel centres against the range,
-  // we test entry points), then the same entry-range cut as ours.
+  // Reference: castRay, asked what ours is asked (romeo/core/castray_reference.h).
   auto reference = [&](std::size_t b, std::size_t e, unsigned) {
     for (std::size_t i = b; i < e; ++i)
     {
-      octomap::point3d end;
-      const Ray& r = w.rays[i];
-      const bool hit = tree.castRay(r.origin_f, r.dir_f, end, true, w.max_range + diag);
-      ref_key[i] = tree.coordToKey(end);
-      // The centre from the key in double (the float end point would add ~1e-6 m of noise).
-      const Eigen::Vector3d c(tree.keyToCoord(ref_key[i][0]), tree.keyToCoord(ref_key[i][1]),
-                              tree.keyToCoord(ref_key[i][2]));
-      ref_range[i] = hit ? entryRange(r, c, res) : INFINITY;
-      ref_hit[i] = hit && ref_range[i] <= w.max_range;
+      const romeo::ReferenceHit h = romeo::castRayReference(tree, w.rays[i], w.max_range);
+      ref_key[i] = h.key;
+      ref_range[i] = h.range;
+      ref_hit[i] = h.hit;
     }
   };
   auto ranges = [&](std::size_t b, std::size_t e, unsigned k) {
@@ -187,7 +140,7 @@ void run(const Workload& w, const octomap::OcTree& tree, const romeo::RayCaster&
     same += agree;
     if (!agree && verbose && (i + 1) - same <= 5)
     {
-      const Ray& r = w.rays[i];
+      const ReferenceRay& r = w.rays[i];
       std::printf("  differs: origin (%a, %a, %a) dir (%a, %a, %a): castRay %s key (%d %d %d) %.6f m,"
                   " ours %s key (%d %d %d) %.6f m\n",
                   r.origin.x(), r.origin.y(), r.origin.z(), r.dir_f.x(), r.dir_f.y(), r.dir_f.z(), ref_hit[i] ? "hit" : "miss",
@@ -275,7 +228,8 @@ int main(int argc, char** argv)
       for (int b = 0; b < 361; ++b)
       {
         const double a = p.yaw + (b - 180) * 0.5 * M_PI / 180.0;
-        planar.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), Eigen::Vector3d(std::cos(a), std::sin(a), 0)));
+        planar.rays.push_back(
+            romeo::makeReferenceRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), Eigen::Vector3d(std::cos(a), std::sin(a), 0)));
       }
     loads.push_back(planar);
 
@@ -288,7 +242,7 @@ int main(int argc, char** argv)
         for (int b = 0; b < 1800; ++b)
         {
           const double az = p.yaw + b * 0.2 * M_PI / 180.0;
-          sweep.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 1.5),
+          sweep.rays.push_back(romeo::makeReferenceRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 1.5),
                                        Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
                                                        std::sin(el))));
         }
@@ -310,7 +264,7 @@ int main(int argc, char** argv)
           const Eigen::Vector3d local(cos_t, sin_t * std::cos(phi), sin_t * std::sin(phi));
           const Eigen::Vector3d d(std::cos(heading) * local.x() - std::sin(heading) * local.y(),
                                   std::sin(heading) * local.x() + std::cos(heading) * local.y(), local.z());
-          sonar.rays.push_back(makeRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), d));
+          sonar.rays.push_back(romeo::makeReferenceRay(Eigen::Vector3d(p.xy.x(), p.xy.y(), 0.5), d));
         }
       }
     loads.push_back(sonar);

@@ -9,6 +9,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "romeo/core/castray_reference.h"
 #include "romeo/core/random.h"
 #include "romeo/core/ray_caster.h"
 #include "romeo/core/world.h"
@@ -21,33 +22,6 @@ namespace romeo
 {
 namespace
 {
-// castRay takes floats: both casters get the same float-representable origin and exactly the
-// float-normalised direction castRay traces. The volatile store stops GCC 12.2 -O2 from folding
-// the double -> float -> double round trip away (a vectoriser bug that bites in this pattern).
-float toFloat(double x)
-{
-  volatile float f = static_cast<float>(x);
-  return f;
-}
-
-struct Ray
-{
-  octomap::point3d origin_f, dir_f;
-  Eigen::Vector3d origin, dir;
-};
-
-Ray makeRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d)
-{
-  Ray r;
-  const float ox = toFloat(o.x()), oy = toFloat(o.y()), oz = toFloat(o.z());
-  r.origin_f = octomap::point3d(ox, oy, oz);
-  r.dir_f = octomap::point3d(toFloat(d.x()), toFloat(d.y()), toFloat(d.z()));
-  const octomap::point3d used = r.dir_f.normalized();
-  r.origin = Eigen::Vector3d(ox, oy, oz);
-  r.dir = Eigen::Vector3d(used.x(), used.y(), used.z());
-  return r;
-}
-
 Eigen::Vector3d randomUnit(Rng& rng)
 {
   Eigen::Vector3d v;
@@ -85,48 +59,27 @@ protected:
     }
   }
 
-  // Range to where the ray enters the voxel with this key (slab test), in double.
-  double entryRange(const Ray& r, const octomap::OcTreeKey& key) const
-  {
-    const double res = tree_->getResolution();
-    double t0 = 0.0;
-    for (int a = 0; a < 3; ++a)
-      if (r.dir[a] != 0.0)
-      {
-        const double c = tree_->keyToCoord(key[a]);
-        t0 = std::max(t0, std::min((c - 0.5 * res - r.origin[a]) / r.dir[a], (c + 0.5 * res - r.origin[a]) / r.dir[a]));
-      }
-    return t0;
-  }
-
   // Casts every ray both ways and checks voxel and range agreement.
-  void expectAgreement(const std::vector<Ray>& rays, double max_range, double min_fraction) const
+  void expectAgreement(const std::vector<ReferenceRay>& rays, double max_range, double min_fraction) const
   {
     const double diag = std::sqrt(3.0) * tree_->getResolution();
     std::size_t same = 0, hits = 0, shown = 0;
     double worst_entry = 0.0, worst_end = 0.0;
-    for (const Ray& r : rays)
+    for (const ReferenceRay& r : rays)
     {
-      // castRay tests voxel centres against maxRange; we test entry points. Give it one diagonal
-      // more and apply the same entry-range cut to its answer.
-      octomap::point3d end;
-      const bool ref_raw = tree_->castRay(r.origin_f, r.dir_f, end, true, max_range + diag);
-      const octomap::OcTreeKey ref_key = tree_->coordToKey(end);
-      const double ref_entry = ref_raw ? entryRange(r, ref_key) : INFINITY;
-      const bool ref_hit = ref_raw && ref_entry <= max_range;
+      const ReferenceHit ref = castRayReference(*tree_, r, max_range);
       const RayHit ours = caster_->cast(r.origin, r.dir, max_range);
-      const bool agree = ours.hit == ref_hit && (!ours.hit || ours.key == ref_key);
+      const bool agree = ours.hit == ref.hit && (!ours.hit || ours.key == ref.key);
       same += agree;
-      hits += ref_hit;
+      hits += ref.hit;
       if (!agree && ++shown <= 3)
         std::printf("  differs: origin (%.9g, %.9g, %.9g) dir (%.9g, %.9g, %.9g): castRay %s (%d %d %d), ours %s (%d %d %d)\n",
-                    r.origin.x(), r.origin.y(), r.origin.z(), r.dir.x(), r.dir.y(), r.dir.z(), ref_hit ? "hit" : "miss",
-                    ref_key[0], ref_key[1], ref_key[2], ours.hit ? "hit" : "miss", ours.key[0], ours.key[1], ours.key[2]);
+                    r.origin.x(), r.origin.y(), r.origin.z(), r.dir.x(), r.dir.y(), r.dir.z(), ref.hit ? "hit" : "miss",
+                    ref.key[0], ref.key[1], ref.key[2], ours.hit ? "hit" : "miss", ours.key[0], ours.key[1], ours.key[2]);
       if (agree && ours.hit)
       {
-        worst_entry = std::max(worst_entry, std::abs(ours.range - ref_entry));
-        const Eigen::Vector3d centre(end.x(), end.y(), end.z());
-        worst_end = std::max(worst_end, std::abs(ours.range - (centre - r.origin).norm()));
+        worst_entry = std::max(worst_entry, std::abs(ours.range - ref.range));
+        worst_end = std::max(worst_end, std::abs(ours.range - (ref.end - r.origin).norm()));
         EXPECT_DOUBLE_EQ(caster_->castRange(r.origin, r.dir, max_range), ours.range);
       }
     }
@@ -149,13 +102,13 @@ protected:
 TEST_F(CampusAgreementTest, RandomRaysHitTheSameVoxelAsCastRay)
 {
   Rng rng(20240601);
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   rays.reserve(100000);
   while (rays.size() < 100000)
   {
     const Eigen::Vector3d o = randomFreePoint(rng, lo_, hi_);
     for (int k = 0; k < 10; ++k)
-      rays.push_back(makeRay(o, randomUnit(rng)));
+      rays.push_back(makeReferenceRay(o, randomUnit(rng)));
   }
   expectAgreement(rays, 30.0, 0.999);
 }
@@ -163,7 +116,7 @@ TEST_F(CampusAgreementTest, RandomRaysHitTheSameVoxelAsCastRay)
 TEST_F(CampusAgreementTest, PlanarScansHitTheSameVoxelAsCastRay)
 {
   Rng rng(7);
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   const Eigen::Vector3d lo(lo_.x(), lo_.y(), 0.3), hi(hi_.x(), hi_.y(), 0.6);
   for (int pose = 0; pose < 100; ++pose)
   {
@@ -172,7 +125,7 @@ TEST_F(CampusAgreementTest, PlanarScansHitTheSameVoxelAsCastRay)
     for (int b = 0; b < 361; ++b)
     {
       const double a = yaw + (b - 180) * 0.5 * M_PI / 180.0;
-      rays.push_back(makeRay(o, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
+      rays.push_back(makeReferenceRay(o, Eigen::Vector3d(std::cos(a), std::sin(a), 0.0)));
     }
   }
   expectAgreement(rays, 30.0, 0.999);
@@ -181,7 +134,7 @@ TEST_F(CampusAgreementTest, PlanarScansHitTheSameVoxelAsCastRay)
 TEST_F(CampusAgreementTest, LongRaysAndRaysFromOutsideTheMap)
 {
   Rng rng(99);
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   const Eigen::Vector3d margin(15.0, 15.0, 5.0);
   while (rays.size() < 20000)
   {
@@ -189,7 +142,7 @@ TEST_F(CampusAgreementTest, LongRaysAndRaysFromOutsideTheMap)
     const Eigen::Vector3d o = randomFreePoint(rng, lo_ - margin, hi_ + margin);
     const Eigen::Vector3d target(20.0 * standardNormal(rng), 20.0 * standardNormal(rng), 3.0 * uniform01(rng));
     if ((target - o).norm() > 1.0)
-      rays.push_back(makeRay(o, (target - o).normalized()));
+      rays.push_back(makeReferenceRay(o, (target - o).normalized()));
   }
   expectAgreement(rays, 100.0, 0.999);
 }
@@ -197,7 +150,7 @@ TEST_F(CampusAgreementTest, LongRaysAndRaysFromOutsideTheMap)
 TEST_F(CampusAgreementTest, AxisAlignedRays)
 {
   Rng rng(5);
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   const std::vector<Eigen::Vector3d> dirs = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 },
                                               { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
   while (rays.size() < 6000)
@@ -207,7 +160,7 @@ TEST_F(CampusAgreementTest, AxisAlignedRays)
       o = (o / 0.1).array().floor().matrix() * 0.1 + Eigen::Vector3d::Constant(0.05);
     if (freeAt(o))
       for (const Eigen::Vector3d& d : dirs)
-        rays.push_back(makeRay(o, d));
+        rays.push_back(makeReferenceRay(o, d));
   }
   expectAgreement(rays, 30.0, 1.0);
 }
@@ -220,7 +173,7 @@ TEST_F(CampusAgreementTest, AxisAlignedRays)
 TEST_F(CampusAgreementTest, DiagonalRaysThroughVoxelCorners)
 {
   Rng rng(6);
-  std::vector<Ray> rays;
+  std::vector<ReferenceRay> rays;
   const std::vector<Eigen::Vector3d> dirs = { { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 1 }, { 1, 1, -1 }, { 0, 1, -1 },
                                               { -1, -1, -1 } };
   while (rays.size() < 6000)
@@ -229,7 +182,7 @@ TEST_F(CampusAgreementTest, DiagonalRaysThroughVoxelCorners)
     o = (o / 0.1).array().floor().matrix() * 0.1 + Eigen::Vector3d::Constant(0.05);
     if (freeAt(o))
       for (const Eigen::Vector3d& d : dirs)
-        rays.push_back(makeRay(o, d.normalized()));
+        rays.push_back(makeReferenceRay(o, d.normalized()));
   }
   expectAgreement(rays, 30.0, 0.95);
 }
