@@ -42,6 +42,9 @@ romeo_build() {
   # The package is built on its own (as catkin_make_isolated does), straight from the checkout: no
   # src/ symlink back into the checkout, so rosrun's and rospack's crawls meet no file-system loop.
   if [ ! -f "$ROMEO_WS/build/CMakeCache.txt" ]; then
+    # catkin caches the test environment at the first configure and lists only folders that exist
+    # then: without this one, tests run with an empty PYTHONPATH and cannot import romeo.msg.
+    mkdir -p "$ROMEO_WS/devel/lib/python3/dist-packages"
     cmake -S "$ROMEO_ROOT" -B "$ROMEO_WS/build" \
       -DCATKIN_DEVEL_PREFIX="$ROMEO_WS/devel" -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON \
       -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3

@@ -132,14 +132,11 @@ target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SO
 # --- the rviz view, screenshot-checked under Xvfb (scripts/screenshot_check; the suite installs xvfb,
 # imagemagick and rviz, and the check fails loudly without them rather than being skipped) ---
 set(_shots ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME})
-# The check imports romeo.msg; catkin's cached test environment was captured when the devel space had
-# no Python folder yet (first configure of a fresh clone), so it names the generated messages itself.
-set(_py "PYTHONPATH=${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION} /usr/bin/python3")
 catkin_run_tests_target(screenshot rviz_view screenshot-rviz_view.xml
-  COMMAND "${_py} ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --output ${_shots}/rviz.png --junit ${_shots}/screenshot-rviz_view.xml"
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --output ${_shots}/rviz.png --junit ${_shots}/screenshot-rviz_view.xml"
   DEPENDENCIES romeo_nodelets)
 # The same check against the config without its LaserScan display must fail on the laser, and only on
 # it; robot 3, so that the world and the car also prove robot_rviz's romeo1 -> romeo3 rewrite.
 catkin_run_tests_target(screenshot rviz_without_laser screenshot-rviz_without_laser.xml
-  COMMAND "${_py} ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --robot-id 3 --without-display rviz/LaserScan --expect-missing laser --output ${_shots}/rviz_without_laser.png --junit ${_shots}/screenshot-rviz_without_laser.xml"
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/screenshot_check --robot-id 3 --without-display rviz/LaserScan --expect-missing laser --output ${_shots}/rviz_without_laser.png --junit ${_shots}/screenshot-rviz_without_laser.xml"
   DEPENDENCIES romeo_nodelets)
