@@ -96,8 +96,11 @@ add_library(romeo_core
   src/core/backoff.cpp
   src/core/device_clock.cpp
   src/core/emulated_port.cpp
+  src/core/line_capture.cpp
   src/core/paced_writer.cpp
   src/core/pseudo_terminal.cpp
+  src/core/replay_line.cpp
+  src/core/serial_line.cpp
   src/core/serial_port.cpp
   src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}

@@ -38,9 +38,11 @@ target_compile_options(romeo_codec_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_codec_tests PRIVATE
   ROMEO_GARMIN_LOG="${PROJECT_SOURCE_DIR}/test/data/nmea/garmin17n.log")
 
-# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection (no master) ---
+# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection, captures and replay
+# (no master) ---
 catkin_add_gtest(romeo_serial_tests
   test/core/test_emulated_port.cpp
+  test/core/test_line_capture.cpp
   test/core/test_line_timing.cpp
   test/core/test_paced_writer.cpp)
 target_link_libraries(romeo_serial_tests romeo_core gtest_main)

@@ -73,7 +73,7 @@ int terminalBaud(int fd)
 
 SerialPort::~SerialPort()
 {
-  close();
+  close("closed");
 }
 
 void SerialPort::fail(const std::string& what) const
@@ -81,9 +81,9 @@ void SerialPort::fail(const std::string& what) const
   throw SerialError("port '" + path_ + "': " + what);
 }
 
-void SerialPort::open(const std::string& path, int baud)
+void SerialPort::doOpen(const std::string& path, int baud)
 {
-  close();
+  doClose();
   path_ = path;
   if (!supportedBaud(baud))
     fail("unsupported baud rate " + std::to_string(baud));
@@ -108,7 +108,7 @@ void SerialPort::open(const std::string& path, int baud)
   if (tcgetattr(fd_, &t) != 0)
   {
     const int e = errno;
-    close();
+    doClose();
     fail("cannot read the terminal settings (" + errnoText(e) + ")");
   }
   cfmakeraw(&t);
@@ -122,14 +122,14 @@ void SerialPort::open(const std::string& path, int baud)
   if (tcsetattr(fd_, TCSANOW, &t) != 0)
   {
     const int e = errno;
-    close();
+    doClose();
     fail("cannot configure " + std::to_string(baud) + " baud 8N1 (" + errnoText(e) + ")");
   }
   baud_ = baud;
   flushInput();
 }
 
-void SerialPort::close()
+void SerialPort::doClose()
 {
   if (fd_ >= 0)
   {
@@ -139,7 +139,7 @@ void SerialPort::close()
   fd_ = -1;
 }
 
-void SerialPort::setBaud(int baud)
+void SerialPort::doSetBaud(int baud)
 {
   if (fd_ < 0)
     fail("not open");
@@ -156,7 +156,7 @@ void SerialPort::setBaud(int baud)
   baud_ = baud;
 }
 
-std::size_t SerialPort::read(char* buffer, std::size_t size, double timeout_s)
+std::size_t SerialPort::doRead(char* buffer, std::size_t size, double timeout_s)
 {
   if (fd_ < 0)
     fail("not open");
@@ -183,7 +183,7 @@ std::size_t SerialPort::read(char* buffer, std::size_t size, double timeout_s)
   fail("read failed (" + errnoText(errno) + ")");
 }
 
-void SerialPort::write(const char* data, std::size_t size, double timeout_s)
+void SerialPort::doWrite(const char* data, std::size_t size, double timeout_s)
 {
   if (fd_ < 0)
     fail("not open");
@@ -212,6 +212,22 @@ void SerialPort::flushInput()
 {
   if (fd_ >= 0)
     tcflush(fd_, TCIFLUSH);
+}
+
+std::optional<ModemLines> SerialPort::modemLines() const
+{
+  int bits = 0;
+  // A pseudo-terminal has no modem lines: the ioctl fails (EINVAL, ENOTTY) and there is nothing to say.
+  if (fd_ < 0 || ioctl(fd_, TIOCMGET, &bits) != 0)
+    return std::nullopt;
+  ModemLines m;
+  m.dcd = bits & TIOCM_CAR;
+  m.dsr = bits & TIOCM_DSR;
+  m.cts = bits & TIOCM_CTS;
+  m.ri = bits & TIOCM_RNG;
+  m.dtr = bits & TIOCM_DTR;
+  m.rts = bits & TIOCM_RTS;
+  return m;
 }
 
 }  // namespace romeo

@@ -34,7 +34,7 @@ DcxDriver::~DcxDriver()
   session_.stop();
 }
 
-void DcxDriver::configure(SerialPort&, const StopFlag&)
+void DcxDriver::configure(SerialLine&, const StopFlag&)
 {
   // The controller needs no start-up; a partial line or stale feedback from before is dropped.
   link_.reset();

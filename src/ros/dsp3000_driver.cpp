@@ -45,7 +45,7 @@ Dsp3000Driver::~Dsp3000Driver()
   session_.stop();
 }
 
-void Dsp3000Driver::configure(SerialPort& port, const StopFlag&)
+void Dsp3000Driver::configure(SerialLine& port, const StopFlag&)
 {
   // Rate mode on every connection: the gyro may have been left in an angle mode.
   port.write(dsp3000::encodeCommand(dsp3000::Command::Rate), 1.0);

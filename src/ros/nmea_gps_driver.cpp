@@ -35,7 +35,7 @@ NmeaGpsDriver::~NmeaGpsDriver()
   session_.stop();
 }
 
-void NmeaGpsDriver::configure(SerialPort&, const StopFlag&)
+void NmeaGpsDriver::configure(SerialLine&, const StopFlag&)
 {
   // An NMEA receiver talks as soon as it has power: nothing to set up.
 }

@@ -79,7 +79,7 @@ SickLmsDriver::~SickLmsDriver()
   session_.stop();
 }
 
-void SickLmsDriver::configure(SerialPort& port, const StopFlag& stop)
+void SickLmsDriver::configure(SerialLine& port, const StopFlag& stop)
 {
   parser_.reset();
   SerialSickLink link(port, parser_);

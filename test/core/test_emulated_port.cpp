@@ -222,7 +222,7 @@ struct FakeDevice : SerialDevice
   std::string bytes;
   int configured = 0;
   bool fail_configure = false;
-  void configure(SerialPort& port, const StopFlag&) override
+  void configure(SerialLine& port, const StopFlag&) override
   {
     std::lock_guard<std::mutex> lock(mutex);
     ++configured;

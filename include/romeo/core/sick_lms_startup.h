@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "romeo/core/serial_port.h"
+#include "romeo/core/serial_line.h"
 #include "romeo/core/sick_lms.h"
 #include "romeo/core/sick_lms_commands.h"
 
@@ -61,18 +61,18 @@ struct SickLmsSetup
 SickLmsSetup startSickLms(SickLmsLink& link, const SickLmsStartupConfig& config,
                           const std::atomic<bool>* stop = nullptr);
 
-/// SickLmsLink over an open SerialPort, parsing with `parser` (which the driver keeps using after).
+/// SickLmsLink over an open SerialLine, parsing with `parser` (which the driver keeps using after).
 class SerialSickLink : public SickLmsLink
 {
 public:
-  SerialSickLink(SerialPort& port, sick_lms::FrameParser& parser) : port_(port), parser_(parser) {}
+  SerialSickLink(SerialLine& port, sick_lms::FrameParser& parser) : port_(port), parser_(parser) {}
   void send(const sick_lms::Bytes& bytes) override;
   void setBaud(int baud) override;
   int baud() const override { return port_.baud(); }
   std::optional<sick_lms::Frame> receive(double timeout_s) override;
 
 private:
-  SerialPort& port_;
+  SerialLine& port_;
   sick_lms::FrameParser& parser_;
   std::vector<sick_lms::Frame> pending_;
 };

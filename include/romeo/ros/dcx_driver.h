@@ -46,7 +46,7 @@ public:
   DcxDriver(ros::NodeHandle nh, const DcxDriverConfig& config, const RobotFrames& frames, const std::string& log_name);
   ~DcxDriver() override;
 
-  void configure(SerialPort& port, const StopFlag& stop) override;
+  void configure(SerialLine& line, const StopFlag& stop) override;
   void receive(const char* data, std::size_t size) override;
 
 private:

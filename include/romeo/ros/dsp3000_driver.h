@@ -40,7 +40,7 @@ public:
                 const std::string& log_name);
   ~Dsp3000Driver() override;
 
-  void configure(SerialPort& port, const StopFlag& stop) override;
+  void configure(SerialLine& line, const StopFlag& stop) override;
   void receive(const char* data, std::size_t size) override;
   void reset() override { parser_.reset(); }
 

@@ -43,7 +43,7 @@ public:
                 const std::string& log_name);
   ~NmeaGpsDriver() override;
 
-  void configure(SerialPort& port, const StopFlag& stop) override;
+  void configure(SerialLine& line, const StopFlag& stop) override;
   void receive(const char* data, std::size_t size) override;
   void reset() override;
 

@@ -45,7 +45,7 @@ public:
                 const std::string& log_name);
   ~SickLmsDriver() override;
 
-  void configure(SerialPort& port, const StopFlag& stop) override;
+  void configure(SerialLine& line, const StopFlag& stop) override;
   void receive(const char* data, std::size_t size) override;
   void idle() override;
   void reset() override { parser_.reset(); }

@@ -39,7 +39,7 @@ public:
               const std::string& log_name);
   ~SonarDriver() override;
 
-  void configure(SerialPort&, const StopFlag&) override {}  // the ring has no commands
+  void configure(SerialLine&, const StopFlag&) override {}  // the ring has no commands
   void receive(const char* data, std::size_t size) override;
   void reset() override { parser_.reset(); }
 

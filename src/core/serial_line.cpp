@@ -1,0 +1,69 @@
+#include "romeo/core/serial_line.h"
+
+#include "romeo/core/line_capture.h"
+
+namespace romeo
+{
+
+std::string describeModemLines(const std::optional<ModemLines>& m)
+{
+  if (!m)
+    return "n/a";
+  auto on = [](bool b) { return b ? " on" : " off"; };
+  return std::string("DCD") + on(m->dcd) + ", DSR" + on(m->dsr) + ", CTS" + on(m->cts) + ", RI" + on(m->ri) +
+         ", DTR" + on(m->dtr) + ", RTS" + on(m->rts);
+}
+
+void SerialLine::open(const std::string& path, int baud)
+{
+  if (isOpen())
+    close("reopened");
+  doOpen(path, baud);
+  if (capture_)
+    capture_->record(CaptureKind::Opened, captureBaudPayload(this->baud()) + this->path());
+}
+
+void SerialLine::close(const std::string& reason)
+{
+  if (!isOpen())
+    return;
+  doClose();
+  if (capture_)
+    capture_->record(CaptureKind::Closed, reason);
+}
+
+void SerialLine::setBaud(int baud)
+{
+  doSetBaud(baud);
+  if (capture_)
+    capture_->record(CaptureKind::Baud, captureBaudPayload(baud));
+}
+
+std::size_t SerialLine::read(char* buffer, std::size_t size, double timeout_s)
+{
+  const std::size_t n = doRead(buffer, size, timeout_s);
+  if (n > 0)
+  {
+    bytes_read_ += n;
+    if (capture_)
+      capture_->record(CaptureKind::Read, buffer, n);
+  }
+  return n;
+}
+
+void SerialLine::write(const char* data, std::size_t size, double timeout_s)
+{
+  doWrite(data, size, timeout_s);
+  bytes_written_ += size;
+  if (capture_)
+    capture_->record(CaptureKind::Written, data, size);
+}
+
+void SerialLine::configured()
+{
+  doConfigured();
+  if (capture_)
+    capture_->record(CaptureKind::Configured, nullptr, 0);
+}
+
+}  // namespace romeo
