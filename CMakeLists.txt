@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
   std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros urdf rosgraph_msgs tf2_msgs topic_tools)
+  tf2 tf2_ros urdf rosgraph_msgs tf2_msgs topic_tools diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
@@ -27,7 +27,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES romeo_core romeo_ros
   CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-                 visualization_msgs tf2 tf2_ros urdf
+                 visualization_msgs tf2 tf2_ros urdf diagnostic_updater diagnostic_msgs
   DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
 set(ROMEO_WARNINGS -Wall -Wextra)
@@ -116,6 +116,7 @@ add_library(romeo_ros
   src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/diagnostics.cpp
   src/ros/dsp3000_driver.cpp
   src/ros/dsp3000_emulator.cpp
   src/ros/emulated_line.cpp

@@ -30,6 +30,8 @@
   <depend>rosgraph_msgs</depend>
   <depend>tf2_msgs</depend>
   <depend>topic_tools</depend>
+  <depend>diagnostic_updater</depend>         <!-- every driver, emulator and simulator on /diagnostics -->
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>octomap</depend>
   <depend>geographiclib</depend>

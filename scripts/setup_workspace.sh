@@ -13,7 +13,7 @@ ROMEO_DEBS=(
   libnodeletlib-dev libnodelet-dev libnodeletlib-tools pluginlib-dev
   libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-eigen-dev tf2-tools
   libstd-msgs-dev libstd-srvs-dev libgeometry-msgs-dev libnav-msgs-dev libsensor-msgs-dev libvisualization-msgs-dev
-  libros-rosgraph-msgs-dev
+  libros-rosgraph-msgs-dev libdiagnostic-updater-dev libdiagnostic-msgs-dev python3-diagnostic-msgs
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-visualization-msgs
   liburdf-dev ros-robot-state-publisher liburdfdom-tools
   liboctomap-dev octomap-tools libeigen3-dev libgeographiclib-dev libyaml-cpp-dev libpng-dev

@@ -68,6 +68,7 @@ bool knownCaptureKind(std::uint8_t kind)
   {
     case CaptureKind::Opened:
     case CaptureKind::Read:
+    case CaptureKind::Idle:
     case CaptureKind::Written:
     case CaptureKind::Baud:
     case CaptureKind::Configured:

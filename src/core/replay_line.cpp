@@ -113,8 +113,6 @@ void ReplayLine::doOpen(const std::string&, int)
   anchor(Clock::now(), next_->time_ns);
   consume();
   chunk_pos_ = 0;
-  have_last_read_ = false;
-  gap_reported_ = false;
   std::lock_guard<std::mutex> lock(mutex_);
   streaming_ = false;
   writes_.clear();
@@ -153,17 +151,29 @@ void ReplayLine::doConfigured()
   streaming_ = true;
 }
 
+void ReplayLine::interrupt()
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    interrupted_ = true;
+  }
+  wake_.notify_all();
+}
+
+bool ReplayLine::sleepUntil(Clock::time_point until)
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (until <= Clock::now())  // also time_point::min() (as fast as possible), which wait_until would overflow
+    return !interrupted_;
+  return !wake_.wait_until(lock, until, [this] { return interrupted_; });
+}
+
 std::size_t ReplayLine::doRead(char* buffer, std::size_t size, double timeout_s)
 {
   if (!isOpen())
     throw SerialError(describe() + ": not open");
-  const Clock::time_point start = Clock::now();
   const Clock::time_point deadline =
-      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
-  auto timeout = [&](Clock::time_point until) {
-    std::this_thread::sleep_until(std::min(until, deadline));
-    return std::size_t{ 0 };
-  };
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
   for (;;)
   {
     const CaptureRecord* r = peek();
@@ -190,53 +200,51 @@ std::size_t ReplayLine::doRead(char* buffer, std::size_t size, double timeout_s)
       case CaptureKind::Baud:
       {
         const bool is_write = r->kind == CaptureKind::Written;
-        bool matched = false, differs = false;
+        bool matched = false;
         {
           std::lock_guard<std::mutex> lock(mutex_);
           if (is_write && !writes_.empty())
           {
             matched = true;
-            differs = writes_.front() != r->data;
+            stats_.write_mismatches += writes_.front() != r->data;
             writes_.pop_front();
-            stats_.write_mismatches += differs;
           }
           else if (!is_write && !bauds_.empty())
           {
             matched = true;
-            differs = bauds_.front() != captureBaudOf(*r);
+            stats_.baud_mismatches += bauds_.front() != captureBaudOf(*r);
             bauds_.pop_front();
-            stats_.baud_mismatches += differs;
           }
         }
-        // The start-up: the replies recorded after this request wait for the driver to send it.
+        // The start-up: the replies recorded after this request wait for the driver to send it; the
+        // driver's own reply timeout runs meanwhile.
         if (!matched && !streaming_)
-          return timeout(deadline);
+        {
+          sleepUntil(deadline);
+          return 0;
+        }
         // Released by the driver's request: what follows is timed from now if the driver was late.
         if (matched && due(r->time_ns) < Clock::now())
           anchor(Clock::now(), r->time_ns);
         consume();
         continue;
       }
+      case CaptureKind::Idle:
       case CaptureKind::Read:
         break;
     }
-    // A gap longer than the read timeout when recorded is one timeout now, even as fast as possible, so a
-    // parser's idle() runs where it ran live.
+    // Streaming, a read waits for its record however long (the live read did not time out either). In
+    // the start-up the driver's own timeouts run the exchange: a read gives up at its timeout.
     const Clock::time_point when = due(r->time_ns);
-    const bool gap = chunk_pos_ == 0 && have_last_read_ && !gap_reported_ &&
-                     (r->time_ns - last_read_ns_) * 1e-9 > timeout_s;
-    if (gap)
+    const Clock::time_point until = streaming_ ? when : std::min(when, deadline);
+    if (!sleepUntil(until) || until < when)
+      return 0;
+    if (r->kind == CaptureKind::Idle)
     {
-      gap_reported_ = true;
-      return timeout(when);
+      // The live read timed out here: so does this one.
+      consume();
+      return 0;
     }
-    if (when > deadline)
-    {
-      gap_reported_ = true;
-      return timeout(deadline);
-    }
-    if (when > Clock::now())
-      std::this_thread::sleep_until(when);
     const std::size_t n = std::min(size, r->data.size() - chunk_pos_);
     std::memcpy(buffer, r->data.data() + chunk_pos_, n);
     chunk_pos_ += n;
@@ -246,9 +254,6 @@ std::size_t ReplayLine::doRead(char* buffer, std::size_t size, double timeout_s)
     }
     if (chunk_pos_ >= r->data.size())
     {
-      last_read_ns_ = r->time_ns;
-      have_last_read_ = true;
-      gap_reported_ = false;
       chunk_pos_ = 0;
       consume();
     }

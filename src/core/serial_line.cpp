@@ -19,6 +19,7 @@ void SerialLine::open(const std::string& path, int baud)
   if (isOpen())
     close("reopened");
   doOpen(path, baud);
+  data_since_timeout_ = false;
   if (capture_)
     capture_->record(CaptureKind::Opened, captureBaudPayload(this->baud()) + this->path());
 }
@@ -45,8 +46,16 @@ std::size_t SerialLine::read(char* buffer, std::size_t size, double timeout_s)
   if (n > 0)
   {
     bytes_read_ += n;
+    data_since_timeout_ = true;
     if (capture_)
       capture_->record(CaptureKind::Read, buffer, n);
+  }
+  else if (data_since_timeout_)
+  {
+    // Only the first timeout of a silence: it is where a parser abandons a message in progress.
+    data_since_timeout_ = false;
+    if (capture_)
+      capture_->record(CaptureKind::Idle, nullptr, 0);
   }
   return n;
 }

@@ -132,6 +132,7 @@ void SerialSession::stop()
     stop_ = true;
   }
   wake_.notify_all();
+  line_->interrupt();
   if (thread_.joinable())
     thread_.join();
 }

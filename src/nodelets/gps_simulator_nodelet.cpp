@@ -19,7 +19,8 @@ class GpsSimulatorNodelet : public nodelet::Nodelet
       const GpsSimulatorConfig config = readGpsSimulatorConfig(getPrivateNodeHandle());
       return std::make_unique<GpsSimulator>(getNodeHandle(), config,
                                             readMount(getNodeHandle(), "base_link", config.link),
-                                            RobotFrames::read(getPrivateNodeHandle()), getName());
+                                            RobotFrames::read(getPrivateNodeHandle()), getName(),
+                                            readDiagnosticPeriod(getPrivateNodeHandle()));
     });
   }
   std::unique_ptr<GpsSimulator> impl_;

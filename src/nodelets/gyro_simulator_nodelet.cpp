@@ -19,7 +19,8 @@ class GyroSimulatorNodelet : public nodelet::Nodelet
       const GyroSimulatorConfig config = readGyroSimulatorConfig(getPrivateNodeHandle());
       return std::make_unique<GyroSimulator>(getNodeHandle(), config,
                                              readMount(getNodeHandle(), "base_link", config.link),
-                                             RobotFrames::read(getPrivateNodeHandle()), getName());
+                                             RobotFrames::read(getPrivateNodeHandle()), getName(),
+                                             readDiagnosticPeriod(getPrivateNodeHandle()));
     });
   }
   std::unique_ptr<GyroSimulator> impl_;

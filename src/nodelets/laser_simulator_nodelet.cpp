@@ -21,7 +21,7 @@ class LaserSimulatorNodelet : public nodelet::Nodelet
       const LaserSimConfig config = readLaserSimConfig(pnh);
       return std::make_unique<LaserSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
                                               acquireWorld(config.world), readMount(pnh, "base_link", config.link),
-                                              getName());
+                                              getName(), readDiagnosticPeriod(pnh));
     });
   }
   std::unique_ptr<LaserSimulator> impl_;

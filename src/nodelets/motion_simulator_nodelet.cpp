@@ -20,7 +20,7 @@ class MotionSimulatorNodelet : public nodelet::Nodelet
       int robot_id = 0;
       readParam(pnh, "robot_id", robot_id);
       return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(pnh), RobotFrames::read(pnh), getName(),
-                                               robot_id, readBodyBox(pnh, "base_link"));
+                                               robot_id, readBodyBox(pnh, "base_link"), readDiagnosticPeriod(pnh));
     });
   }
   std::unique_ptr<MotionSimulator> impl_;

@@ -25,7 +25,8 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
       for (int i = 0; i < config.count; ++i)
         mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
       return std::make_unique<SonarSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
-                                              acquireWorld(config.world), std::move(mounts), getName());
+                                              acquireWorld(config.world), std::move(mounts), getName(),
+                                              readDiagnosticPeriod(pnh));
     });
   }
   std::unique_ptr<SonarSimulator> impl_;

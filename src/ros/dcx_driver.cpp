@@ -10,6 +10,7 @@ DcxDriverConfig readDcxDriverConfig(const ros::NodeHandle& pnh)
   DcxDriverConfig c;
   c.serial = readSerialSessionConfig(pnh, 115200);
   c.motion = readMotionConfig(pnh);
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, 1.0 / c.motion.control_period);
   return c;
 }
 
@@ -23,7 +24,9 @@ DcxDriver::DcxDriver(ros::NodeHandle nh, const DcxDriverConfig& config, const Ro
   , logger_(log_name, config.serial.error_repeat)
   , link_([this](const std::string& bytes) { return session_.write(bytes); })
   , session_(config.serial, *this, std::ref(logger_))
+  , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "dcx")
 {
+  diagnostics_.diagnostics().add("controller", [this](DiagnosticStatus& s) { controllerStatus(s); });
   session_.start();
   timer_ = nh.createTimer(ros::Duration(config_.motion.control_period), &DcxDriver::controlCb, this);
 }
@@ -40,6 +43,7 @@ void DcxDriver::configure(SerialLine&, const StopFlag&)
   link_.reset();
   have_ticks_ = false;
   clock_.reset();
+  last_status_ = -1;
 }
 
 void DcxDriver::controlCb(const ros::TimerEvent& event)
@@ -64,6 +68,13 @@ void DcxDriver::receive(const char* data, std::size_t size)
   while (const std::optional<dcx::Feedback> f = link_.pollFeedback())
     publish(*f, now);
   const std::uint64_t errors = link_.stats().errors();
+  diagnostics_.update([&](DecodeCounts& d) {
+    const dcx::Stats& s = link_.stats();
+    d.decoded = s.decoded;
+    d.checksum = s.lines.bad_checksum + s.lines.malformed_checksum;
+    d.malformed = errors - d.checksum;
+    d.garbage_bytes = s.lines.garbage_bytes;
+  });
   if (errors > errors_seen_ && error_log_.ready(now.toSec()))
     ROS_WARN("[%s] %llu malformed DCX lines so far: skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));
@@ -83,6 +94,9 @@ void DcxDriver::publish(const dcx::Feedback& f, const ros::Time& arrival)
   m.traction_ticks = f.traction_count;
   m.steering_ticks = f.steering_count;
   dcx_publisher_.publish(stamp, m);
+  diagnostics_.tick();
+  last_status_ = f.status;
+  last_seq_ = f.seq;
 
   // Wheel spin from the traction encoder; the first sample after (re)connecting only sets the origin.
   if (have_ticks_)
@@ -108,6 +122,38 @@ void DcxDriver::reportStatus(std::uint16_t status, std::uint32_t seq, double now
     ROS_WARN("[%s] the DCX watchdog holds the vehicle: no set-point reached it in time", name);
   if ((status & dcx::kStatusRejected) && rejected_log_.ready(now))
     ROS_WARN("[%s] the DCX rejected a set-point line", name);
+}
+
+void DcxDriver::controllerStatus(DiagnosticStatus& s)
+{
+  using Level = diagnostic_msgs::DiagnosticStatus;
+  const int status = last_status_.load();
+  // This driver's own guard: the set-points it sends are a stop once cmd is older than cmd_timeout.
+  const bool commanded = !input_.timedOut(ros::Time::now().toSec());
+  s.add("command watchdog", commanded ? "released: valid commands within cmd_timeout" :
+                                        "holding: no valid command within cmd_timeout, sending stop");
+  if (status < 0)
+  {
+    s.summary(Level::WARN, "no feedback from the controller yet");
+    return;
+  }
+  const auto bit = [status](std::uint16_t b) { return (status & b) != 0; };
+  s.add("status bits", status);
+  s.add("emergency stop", bit(dcx::kStatusEstop));
+  s.add("traction fault", bit(dcx::kStatusTractionFault));
+  s.add("steering fault", bit(dcx::kStatusSteeringFault));
+  s.add("controller watchdog", bit(dcx::kStatusWatchdog));
+  s.add("set-point limited", bit(dcx::kStatusLimited));
+  s.add("set-point rejected", bit(dcx::kStatusRejected));
+  s.add("last set-point seq echoed", last_seq_.load());
+  if (bit(dcx::kStatusEstop) || bit(dcx::kStatusTractionFault) || bit(dcx::kStatusSteeringFault))
+    s.summary(Level::ERROR, bit(dcx::kStatusEstop) ? "emergency stop" : "drive fault");
+  else if (bit(dcx::kStatusWatchdog) && last_seq_.load() != 0)
+    s.summary(Level::WARN, "the controller's watchdog holds the vehicle: no set-point reached it in time");
+  else if (bit(dcx::kStatusRejected))
+    s.summary(Level::WARN, "the controller rejected a set-point line");
+  else
+    s.summary(Level::OK, commanded ? "driving on commands" : "stopped: no command");
 }
 
 }  // namespace romeo

@@ -26,6 +26,7 @@ DeadReckoningConfig readDeadReckoningConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "use_gyro", c.use_gyro);
   readParam(pnh, "publish_tf", c.publish_tf);
   c.odometry.validate();
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, 20.0);
   return c;
 }
 
@@ -36,7 +37,10 @@ DeadReckoning::DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& conf
   , log_name_(log_name)
   , integrator_(config.odometry)
   , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
+  , diagnostics_(nh, log_name, frames.odom, config.diagnostics.period)
+  , rate_(diagnostics_.addRate("odom rate", config.diagnostics.expected_rate))
 {
+  diagnostics_.add("odometry", [this](DiagnosticStatus& s) { odometryStatus(s); });
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
   dcx_sub_ = nh.subscribe("dcx", 20, &DeadReckoning::dcxCb, this, ros::TransportHints().tcpNoDelay());
   if (config_.use_gyro)
@@ -83,10 +87,12 @@ void DeadReckoning::integrate(const DcxState& dcx)
     // a negative interval.
     ROS_WARN("[%s] dcx stamp went back %.3f s: odometry reset", log_name_.c_str(), last_stamp_ - t);
     integrator_.reset();
+    ++resets_;
   }
   if (!integrator_.addDcx(t, dcx.speed, dcx.curvature))
   {
     ROS_ERROR_THROTTLE(1.0, "[%s] ignored a dcx sample (non-finite, or repeated stamp %.3f)", log_name_.c_str(), t);
+    ++ignored_;
     return;
   }
   last_stamp_ = t;
@@ -131,6 +137,21 @@ void DeadReckoning::integrate(const DcxState& dcx)
     tf_broadcaster_.sendTransform(tf);
   }
   odom_pub_.publish(odom);
+  rate_.tick();
+}
+
+void DeadReckoning::odometryStatus(DiagnosticStatus& s)
+{
+  using Level = diagnostic_msgs::DiagnosticStatus;
+  const bool from_gyro = integrator_.estimate().heading_from_gyro;
+  if (config_.use_gyro && last_stamp_ >= 0.0 && !from_gyro)
+    s.summary(Level::WARN, "heading from the curvature: no gyro data within gyro_timeout");
+  else
+    s.summary(Level::OK, from_gyro ? "heading from the gyro" : "heading from the curvature");
+  s.add("use_gyro", config_.use_gyro);
+  s.add("dcx samples waiting for the gyro", held_.size());
+  s.add("dcx samples ignored", ignored_);
+  s.add("resets (stamp went back)", resets_);
 }
 
 }  // namespace romeo

@@ -26,6 +26,7 @@ Dsp3000DriverConfig readDsp3000DriverConfig(const ros::NodeHandle& pnh)
   c.variance = GyroModel(figures.gyro).variance();
   c.range_dps = figures.gyro.range_dps;
   c.link = figures.link;
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, figures.gyro.rate_hz);
   return c;
 }
 
@@ -36,6 +37,7 @@ Dsp3000Driver::Dsp3000Driver(ros::NodeHandle nh, const Dsp3000DriverConfig& conf
   , publisher_(nh, GyroPublisherConfig{ frames.frame(config.link) })
   , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
+  , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "gyro")
 {
   session_.start();
 }
@@ -71,7 +73,9 @@ void Dsp3000Driver::publish(const dsp3000::Sample& s, double stamp, double now)
   g.saturated = std::fabs(s.value) >= config_.range_dps;
   if (g.saturated && saturation_log_.ready(now))
     ROS_WARN("[%s] yaw rate at the input range (%.1f deg/s): output saturated", log_name_.c_str(), config_.range_dps);
-  if (!publisher_.publish(g))
+  if (publisher_.publish(g))
+    diagnostics_.tick();
+  else
     ROS_ERROR("[%s] a sample is not finite: not published", log_name_.c_str());
 }
 
@@ -94,6 +98,13 @@ void Dsp3000Driver::receive(const char* data, std::size_t size)
       publish(s, stamp, now);
   });
   const std::uint64_t errors = parser_.stats().errors();
+  diagnostics_.update([&](DecodeCounts& d) {
+    d.decoded = parser_.stats().lines;
+    d.malformed = errors;  // the line has no checksum
+    if (d.extra.empty())
+      d.extra.emplace_back("flagged invalid by the gyro", 0);
+    d.extra[0].second = faults_;
+  });
   if (errors > errors_seen_ && error_log_.ready(now))
     ROS_WARN("[%s] %llu malformed gyro lines so far: skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));

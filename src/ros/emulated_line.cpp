@@ -7,11 +7,48 @@ namespace romeo
 
 EmulatedLine::EmulatedLine(ros::NodeHandle pnh, const EmulatedPortConfig& config, EmulatedPort::Receiver receiver,
                            const std::string& log_name, const std::string& device)
-  : pnh_(pnh), config_(config), log_name_(log_name), device_(device), port_(config, std::move(receiver))
+  : pnh_(pnh)
+  , config_(config)
+  , log_name_(log_name)
+  , device_(device)
+  , port_(config, std::move(receiver))
+  , diagnostics_(pnh, log_name, config.port.empty() ? std::string("pseudo-terminal") : config.port,
+                 readDiagnosticPeriod(pnh))
 {
   port_.open();
   announce();
   connected_srv_ = pnh_.advertiseService("connected", &EmulatedLine::connectedCb, this);
+  diagnostics_.add("line", [this](DiagnosticStatus& s) { lineStatus(s); });
+}
+
+void EmulatedLine::lineStatus(DiagnosticStatus& s)
+{
+  using Level = diagnostic_msgs::DiagnosticStatus;
+  const bool plugged = port_.isOpen(), listening = port_.listening();
+  const EmulatedPortStats st = port_.stats();
+  const std::string slave = port_.slavePath();
+  if (!plugged)
+    s.summary(Level::WARN, "unplugged (~connected false)");
+  else if (st.messages_dropped > dropped_reported_)
+    s.summaryf(Level::WARN, "the line cannot keep up at %d baud: %llu messages dropped since the last report",
+               port_.baud(), static_cast<unsigned long long>(st.messages_dropped - dropped_reported_));
+  else if (!listening)
+    s.summary(Level::WARN, "no host has the port open");
+  else
+    s.summary(Level::OK, "a host has " + slave + " open");
+  dropped_reported_ = st.messages_dropped;
+  s.add("device", device_);
+  s.add("port", config_.port.empty() ? std::string("none (no symlink)") : config_.port);
+  s.add("pseudo-terminal", slave.empty() ? std::string("none (unplugged)") : slave);
+  s.add("plugged", plugged);
+  s.add("host listening", listening);
+  s.add("baud", port_.baud());
+  s.add("bytes sent", st.bytes_sent);
+  s.add("bytes unheard (no host)", st.bytes_unheard);
+  s.add("bytes received", st.bytes_received);
+  s.add("bytes garbled (baud mismatch)", st.bytes_garbled);
+  s.add("messages dropped", st.messages_dropped);
+  s.add("queue limit", config_.queue_limit);
 }
 
 EmulatedLine::~EmulatedLine()

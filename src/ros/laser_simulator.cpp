@@ -5,9 +5,13 @@ namespace romeo
 
 LaserSimulator::LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config, const RobotFrames& frames,
                                std::shared_ptr<const World> world, const Eigen::Isometry3d& mount,
-                               const std::string& log_name)
+                               const std::string& log_name, double diagnostic_period)
   : model_(config.laser, config.seed, std::move(world), mount, config.robot_id, log_name)
   , publisher_(nh, laserPublisherConfig(config.laser, frames.frame(config.link)))
+  , diagnostics_(nh, log_name, frames.frame(config.link) + " (simulated)", diagnostic_period)
+  , rate_(diagnostics_.addRate("scan rate", config.laser.rate_hz, [this] {
+    return publisher_.wanted() ? std::string() : std::string("no subscriber: nothing cast");
+  }))
   , feed_(nh, log_name, config.robot_id, 1.0 / config.laser.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }
@@ -19,6 +23,7 @@ void LaserSimulator::onTruth(const TruthState& truth)
     return;
   model_.scan(truth, ranges_);
   publisher_.publish(truth.time, ranges_);
+  rate_.tick();
 }
 
 }  // namespace romeo

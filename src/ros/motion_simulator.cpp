@@ -47,7 +47,8 @@ MotionConfig readMotionConfig(const ros::NodeHandle& pnh)
 }
 
 MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
-                                 const std::string& log_name, int robot_id, const BodyBox& body)
+                                 const std::string& log_name, int robot_id, const BodyBox& body,
+                                 double diagnostic_period)
   : config_(config)
   , frames_(frames)
   , log_name_(log_name)
@@ -60,7 +61,10 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   , queue_(nh.getCallbackQueue())
   , body_(FleetRegistry::instance().add(robot_id, body.min, body.max))
   , barrier_(log_name, StepBarrier::Role::Producer, nh.getNamespace())
+  , reported_wall_(ros::WallTime::now())
+  , diagnostics_(nh, log_name, frames.base + " (simulated)", diagnostic_period)
 {
+  diagnostics_.add("simulation", [this](DiagnosticStatus& s) { simulationStatus(s); });
   // The start pose, at the current time, so that sensors due before the first step have a truth.
   const StepBarrier& barrier = StepBarrier::instance();
   postTruth(barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now());
@@ -77,6 +81,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
       // re-sorted at each /clock message.
       if (timer_.isValid())
         timer_.stop();
+      lockstep_ = true;
       step(stamp);
     });
   });
@@ -95,7 +100,10 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
     return;  // an in-process SimClock drives the steps
   // Every step due by this tick (StepGrid: a timer that fell behind skipped some), so the physics
   // keeps to the clock the commands are timed by.
-  for (const std::int64_t ns : grid_.due(static_cast<std::int64_t>(event.current_expected.toNSec())))
+  const std::vector<std::int64_t> due = grid_.due(static_cast<std::int64_t>(event.current_expected.toNSec()));
+  if (due.size() > 1)
+    made_up_ += due.size() - 1;
+  for (const std::int64_t ns : due)
   {
     ros::Time stamp;
     stamp.fromNSec(static_cast<std::uint64_t>(ns));
@@ -121,6 +129,50 @@ void MotionSimulator::step(const ros::Time& stamp)
   }
   publishTruth(stamp);
   barrier_.report(stamp);
+  ++steps_;
+  last_step_ns_ = static_cast<std::int64_t>(stamp.toNSec());
+}
+
+void MotionSimulator::simulationStatus(DiagnosticStatus& s)
+{
+  using Level = diagnostic_msgs::DiagnosticStatus;
+  // Runs on the nodelet's queue, like step(): the model and the guard are read between steps.
+  const ros::WallTime wall = ros::WallTime::now();
+  const std::uint64_t steps = steps_.load();
+  const std::int64_t step_ns = last_step_ns_.load();
+  const double wall_s = (wall - reported_wall_).toSec();
+  const double sim_s = (reported_step_ns_ >= 0 && step_ns >= 0) ? (step_ns - reported_step_ns_) * 1e-9 : 0.0;
+  const double rtf = wall_s > 0.0 ? sim_s / wall_s : 0.0;
+  const bool stepped = steps > reported_steps_;
+  const bool watchdog = step_ns >= 0 && input_.timedOut(step_ns * 1e-9);
+  const bool measured = reported_step_ns_ >= 0 && wall_s > 0.0;  // the first report has no span to measure
+  const char* wd = watchdog ? "holding (no command)" : "released";
+  if (!stepped)
+    s.summary(Level::WARN, "no simulation step in the last period: the clock is paused or stalled");
+  else if (!measured)
+    s.summaryf(Level::OK, "running; watchdog %s", wd);
+  else if (!lockstep_ && rtf < 0.9)
+    s.summaryf(Level::WARN, "falling behind real time: real-time factor %.2f", rtf);
+  else
+    s.summaryf(Level::OK, "real-time factor %.2f; watchdog %s", rtf, wd);
+  if (measured)
+    s.addf("real-time factor", "%.3f", rtf);
+  else
+    s.add("real-time factor", "n/a (first report)");
+  s.add("clock", lockstep_ ? "romeo/SimClock in this manager (lockstep)" : "ROS timer");
+  s.addf("simulated time (s)", "%.3f", step_ns >= 0 ? step_ns * 1e-9 : 0.0);
+  s.add("steps", steps);
+  s.addf("step rate (Hz of simulated time)", "%.1f", sim_s > 0.0 ? (steps - reported_steps_) / sim_s : 0.0);
+  s.addf("expected step rate (Hz)", "%.1f", 1.0 / config_.step_period);
+  s.add("steps made up after the timer fell behind", made_up_.load());
+  s.add("watchdog", watchdog ? "holding: no valid cmd within cmd_timeout, speed reference 0" :
+                               "released: valid cmd within cmd_timeout");
+  s.addf("cmd_timeout (s)", "%.3f", config_.cmd_timeout);
+  s.addf("speed (m/s)", "%.3f", model_.state().speed);
+  s.addf("curvature (1/m)", "%.4f", model_.state().curvature);
+  reported_wall_ = wall;
+  reported_steps_ = steps;
+  reported_step_ns_ = step_ns;
 }
 
 void MotionSimulator::postTruth(const ros::Time& stamp)

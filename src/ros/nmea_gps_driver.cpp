@@ -15,6 +15,7 @@ NmeaGpsDriverConfig readNmeaGpsDriverConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "link", c.link);
   requireNonEmpty("link", c.link);
   c.combiner.validate();
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, 5.0);
   return c;
 }
 
@@ -26,6 +27,7 @@ NmeaGpsDriver::NmeaGpsDriver(ros::NodeHandle nh, const NmeaGpsDriverConfig& conf
   , combiner_(config.combiner)
   , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
+  , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "gps/fix")
 {
   session_.start();
 }
@@ -53,6 +55,13 @@ void NmeaGpsDriver::receive(const char* data, std::size_t size)
     for (const nmea::Fix& f : combiner_.add(s))
       publish(f, arrival);
   const std::uint64_t errors = parser_.stats().errors();
+  diagnostics_.update([&](DecodeCounts& d) {
+    const nmea::ParserStats& s = parser_.stats();
+    d.decoded = s.decoded;
+    d.checksum = s.lines.bad_checksum + s.lines.malformed_checksum;
+    d.malformed = errors - d.checksum;
+    d.garbage_bytes = s.lines.garbage_bytes;
+  });
   if (errors > errors_seen_ && error_log_.ready(arrival))
     ROS_WARN("[%s] %llu malformed NMEA sentences so far (checksum, length or fields): skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));
@@ -62,7 +71,9 @@ void NmeaGpsDriver::receive(const char* data, std::size_t size)
 void NmeaGpsDriver::publish(const nmea::Fix& fix, double arrival)
 {
   const double stamp = (config_.use_receiver_time && fix.time) ? stampFromTimeOfDay(*fix.time, arrival) : arrival;
-  if (!publisher_.publish(gnssFixOf(fix, stamp, config_.fix)))
+  if (publisher_.publish(gnssFixOf(fix, stamp, config_.fix)))
+    diagnostics_.tick();
+  else
     ROS_ERROR("[%s] a fix at %.3f s has a non-finite field: not published", log_name_.c_str(), stamp);
 }
 

@@ -21,6 +21,9 @@ SerialSessionConfig readSerialSessionConfig(const ros::NodeHandle& pnh, int defa
   readParam(pnh, "data_timeout", c.data_timeout);
   readParam(pnh, "open_grace", c.open_grace);
   readParam(pnh, "error_repeat", c.error_repeat);
+  readParam(pnh, "capture", c.capture);
+  readParam(pnh, "replay", c.replay);
+  readParam(pnh, "replay_rate", c.replay_rate);
   c.validate();
   return c;
 }
@@ -52,6 +55,12 @@ void SessionLogger::operator()(SessionEvent event, const std::string& message, d
   {
     if (last_ != event)
       ROS_INFO("[%s] waiting for the port: %s", name, message.c_str());
+    last_ = event;
+    return;
+  }
+  if (event == SessionEvent::Finished)
+  {
+    ROS_INFO("[%s] %s", name, message.c_str());
     last_ = event;
     return;
   }

@@ -42,6 +42,14 @@ SickLmsDriverConfig readSickLmsDriverConfig(const ros::NodeHandle& pnh)
   c.startup.validate();
   requirePositive("range_min", c.range_min);
   requireNonEmpty("link", c.link);
+  c.expected_rate_given = pnh.hasParam("expected_rate");
+  // Until the start-up has run: the configured variant at the working rate.
+  SickLmsSetup planned;
+  planned.baud = c.startup.baud;
+  planned.angle_deg = c.startup.angle_deg;
+  planned.resolution = c.startup.resolution();
+  planned.units = c.startup.units();
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, 1.0 / sickPublisherConfig(planned, c.range_min, "").scan_time);
   return c;
 }
 
@@ -70,6 +78,7 @@ SickLmsDriver::SickLmsDriver(ros::NodeHandle nh, const SickLmsDriverConfig& conf
   , parser_(fromSensor())
   , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
+  , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "scan")
 {
   session_.start();
 }
@@ -82,15 +91,35 @@ SickLmsDriver::~SickLmsDriver()
 void SickLmsDriver::configure(SerialLine& port, const StopFlag& stop)
 {
   parser_.reset();
+  const sick_lms::ParserStats before = parser_.stats();
   SerialSickLink link(port, parser_);
-  setup_ = startSickLms(link, config_.startup, &stop);
+  try
+  {
+    setup_ = startSickLms(link, config_.startup, &stop);
+  }
+  catch (...)
+  {
+    noteStartup(before);
+    throw;
+  }
+  noteStartup(before);
   const LaserPublisherConfig pc = sickPublisherConfig(setup_, config_.range_min, frame_id_);
   range_max_ = pc.range_max;
   publisher_.setConfig(pc);
   errors_seen_ = parser_.stats().errors();  // the baud search's garbage is not news
+  if (!config_.expected_rate_given)
+    diagnostics_.setExpectedRate(1.0 / pc.scan_time);
   ROS_INFO("[%s] LMS found at %d baud; now %d baud, %d deg at %.2f deg, %s", log_name_.c_str(), setup_.found_baud,
            setup_.baud, setup_.angle_deg, static_cast<int>(setup_.resolution) / 100.0,
            setup_.units == sick_lms::Units::Millimetres ? "mm" : "cm");
+}
+
+void SickLmsDriver::noteStartup(const sick_lms::ParserStats& before)
+{
+  const sick_lms::ParserStats& after = parser_.stats();
+  startup_crc_ += after.crc_errors - before.crc_errors;
+  startup_errors_ += after.errors() - before.errors();
+  startup_garbage_ += after.garbage_bytes - before.garbage_bytes;
 }
 
 void SickLmsDriver::receive(const char* data, std::size_t size)
@@ -122,8 +151,16 @@ void SickLmsDriver::handle(const std::vector<sick_lms::Frame>& frames)
     // The scan was complete when its telegram began to leave the sensor.
     const double wire = sick_lms::wireTime(scanBytes(static_cast<int>(scan.ranges.size())), setup_.baud);
     publisher_.publish(now - ros::Duration(wire), ranges_);
+    diagnostics_.tick();
   }
   const std::uint64_t errors = parser_.stats().errors();
+  diagnostics_.update([&](DecodeCounts& d) {
+    const sick_lms::ParserStats& s = parser_.stats();
+    d.decoded = s.telegrams;
+    d.checksum = s.crc_errors - startup_crc_;
+    d.malformed = (errors - startup_errors_) - d.checksum;
+    d.garbage_bytes = s.garbage_bytes - startup_garbage_;
+  });
   if (errors > errors_seen_ && error_log_.ready(now.toSec()))
     ROS_WARN("[%s] %llu bad LMS telegrams so far (CRC, length, truncated): skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));

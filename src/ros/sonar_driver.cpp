@@ -26,6 +26,10 @@ SonarDriverConfig readSonarDriverConfig(const ros::NodeHandle& pnh)
   requirePositive("range_min", c.range_min);
   if (!(c.range_max > c.range_min))
     throw ConfigError("range_max", "must be greater than range_min");
+  double firing_rate = 10.0;  // config/sonar.yaml's `rate`: ring firings per second
+  readParam(pnh, "rate", firing_rate);
+  requirePositive("rate", firing_rate);
+  c.diagnostics = readDriverDiagnosticsConfig(pnh, firing_rate * c.count);
   return c;
 }
 
@@ -37,6 +41,7 @@ SonarDriver::SonarDriver(ros::NodeHandle nh, const SonarDriverConfig& config, co
                                          config.range_min, config.range_max })
   , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
+  , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "sonar")
 {
   session_.start();
 }
@@ -53,7 +58,10 @@ void SonarDriver::publish(const sonar_line::Reading& r, const ros::Time& stamp, 
                       r.range_m > config_.range_max ? std::numeric_limits<float>::infinity() :
                                                       static_cast<float>(r.range_m);
   if (publisher_.publish(stamp, static_cast<std::size_t>(r.index), range))
+  {
+    diagnostics_.tick();
     return;
+  }
   ++strays_;
   if (stray_log_.ready(now))
     ROS_WARN("[%s] reading from sonar %d, but the ring has %d (%llu so far): dropped", log_name_.c_str(), r.index,
@@ -69,6 +77,16 @@ void SonarDriver::receive(const char* data, std::size_t size)
       publish(r, stamp, now.toSec());
   });
   const std::uint64_t errors = parser_.stats().errors();
+  diagnostics_.update([&](DecodeCounts& d) {
+    const sonar_line::Stats& s = parser_.stats();
+    d.decoded = s.readings;
+    d.checksum = s.bad_checksum;
+    d.malformed = errors - s.bad_checksum;
+    d.garbage_bytes = s.garbage_bytes;
+    if (d.extra.empty())
+      d.extra.emplace_back("readings of sonars outside the ring", 0);
+    d.extra[0].second = strays_;
+  });
   if (errors > errors_seen_ && error_log_.ready(now.toSec()))
     ROS_WARN("[%s] %llu malformed sonar lines so far: skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));

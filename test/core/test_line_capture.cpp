@@ -272,6 +272,9 @@ TEST_F(CaptureFile, ALivePortRecordsEverythingInOrder)
     while (got.size() < 5 && steadyNow() < end)
       got.append(buf, host.read(buf, sizeof(buf), 0.02));
     EXPECT_EQ(got, "hello");
+    // Two reads that time out: only the first after data is recorded (where a parser's idle() matters).
+    EXPECT_EQ(host.read(buf, sizeof(buf), 0.02), 0u);
+    EXPECT_EQ(host.read(buf, sizeof(buf), 0.02), 0u);
     host.setBaud(9600);
     host.configured();
     host.close("test over");
@@ -297,11 +300,11 @@ TEST_F(CaptureFile, ALivePortRecordsEverythingInOrder)
     }
   }
   EXPECT_EQ(read, "hello");
-  // O W R... B S C, the reads possibly in several chunks.
-  ASSERT_GE(kinds.size(), 6u);
-  EXPECT_EQ(kinds.substr(0, 2), "OW");
-  EXPECT_EQ(kinds.substr(kinds.size() - 3), "BSC");
-  EXPECT_EQ(kinds.find_first_not_of('R', 2), kinds.size() - 3);
+  // O W R... I B S C, the reads possibly in several chunks (a timeout between them is an I too).
+  ASSERT_GE(kinds.size(), 7u);
+  EXPECT_EQ(kinds.substr(0, 3), "OWR");
+  EXPECT_EQ(kinds.substr(kinds.size() - 4), "IBSC");
+  EXPECT_EQ(kinds.find_first_not_of("RI", 2), kinds.size() - 3);
 }
 
 // --- replay ---
@@ -383,13 +386,17 @@ TEST_F(Replay, ASmallBufferGetsARecordInPieces)
 
 TEST_F(Replay, PacedAtTheCapturedTimingTimesTheRate)
 {
+  // Streaming: "a", then the live read timed out once (I), then "b".
   write({ { 0, CaptureKind::Opened, opened(9600) },
+          { 0, CaptureKind::Configured, "" },
           { 0, CaptureKind::Read, "a" },
+          { 60 * kMs, CaptureKind::Idle, "" },
           { 300 * kMs, CaptureKind::Read, "b" } });
   for (const double rate : { 1.0, 3.0, 0.0 })
   {
     ReplayLine line(path_, rate);
     line.open("", 0);
+    line.configured();
     EXPECT_EQ(readOnce(line), "a");
     const double t0 = steadyNow();
     std::string got;
@@ -410,9 +417,39 @@ TEST_F(Replay, PacedAtTheCapturedTimingTimesTheRate)
     {
       EXPECT_LT(spacing, 0.05);
     }
-    // The recorded gap is longer than the read timeout: at least one read times out at any rate, as live.
-    EXPECT_GE(timeouts, 1) << "rate " << rate;
+    // Exactly where the live read timed out, whatever this read's own timeout and the pace: a parser's
+    // idle() runs as often, and at the same place, as it did live.
+    EXPECT_EQ(timeouts, 1) << "rate " << rate;
   }
+}
+
+TEST_F(Replay, InTheStartUpAReadGivesUpAtItsTimeout)
+{
+  // The driver's exchange runs on its own timeouts: a reply due later than the read's timeout is not
+  // waited for beyond it.
+  write({ { 0, CaptureKind::Opened, opened(9600) }, { 200 * kMs, CaptureKind::Read, "late" } });
+  ReplayLine line(path_, 1.0);
+  line.open("", 0);
+  const double t0 = steadyNow();
+  EXPECT_EQ(readOnce(line, 0.02), "");
+  EXPECT_LT(steadyNow() - t0, 0.1);
+  std::string got;
+  EXPECT_TRUE(waitUntil([&] { return (got = readOnce(line, 0.02)) == "late"; }, 2.0));
+  // A stop ends a long wait at once.
+  unlink(path_.c_str());
+  write({ { 0, CaptureKind::Opened, opened(9600) }, { 0, CaptureKind::Configured, "" },
+          { 10000 * kMs, CaptureKind::Read, "much later" } });
+  ReplayLine slow(path_, 1.0);
+  slow.open("", 0);
+  slow.configured();
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    slow.interrupt();
+  });
+  const double t1 = steadyNow();
+  EXPECT_EQ(readOnce(slow, 0.02), "");
+  EXPECT_LT(steadyNow() - t1, 1.0);
+  stopper.join();
 }
 
 TEST_F(Replay, TheStartUpWaitsForTheDriversRequestsThenStreams)

@@ -5,8 +5,8 @@
 //           source text (who recorded what, e.g. "romeo1/gps_driver port=/dev/ttyUSB1 baud=38400")
 //   record  i64 time (ns since the Unix epoch, the recorder's system clock), u8 kind, u32 length,
 //           length bytes of payload; kinds: 'O' opened (u32 baud, then the port's path), 'R' bytes read
-//           from the device, 'W' bytes written to it, 'B' line speed changed (u32 baud), 'S' start-up
-//           done (empty), 'C' closed (the reason, text).
+//           from the device, 'I' a read that timed out after data (empty), 'W' bytes written to it,
+//           'B' line speed changed (u32 baud), 'S' start-up done (empty), 'C' closed (the reason, text).
 // A reader rejects a file that is not a capture, of another version, or cut short, naming the file and
 // the byte offset. ROS-free.
 #ifndef ROMEO_CORE_LINE_CAPTURE_H
@@ -38,6 +38,7 @@ enum class CaptureKind : std::uint8_t
 {
   Opened = 'O',      ///< the port was opened: u32 baud, then its path
   Read = 'R',        ///< bytes the host read from the device, as one read() returned them
+  Idle = 'I',        ///< the first read that timed out after data: a parser's idle() ran here
   Written = 'W',     ///< bytes the host wrote to the device
   Baud = 'B',        ///< the host changed the line speed: u32 baud
   Configured = 'S',  ///< the device's start-up is done; streaming follows

@@ -4,8 +4,9 @@
 //    LineEnded. A 'C' record is the line lost at that point: read() throws SerialError, the driver
 //    resets and reopens as it did live.
 //  - read() returns the 'R' records, chunked as the live reads returned them, at their captured spacing
-//    divided by `rate` (0: as fast as the driver reads). A gap longer than the read timeout in the
-//    capture is one timeout in replay too (a parser's idle() runs where it ran live), at any rate.
+//    divided by `rate` (0: as fast as the driver reads), and times out (returns 0) where an 'I' record
+//    says the live read did and nowhere else while streaming, so a parser's idle() runs where it ran
+//    live, at any rate.
 //  - The driver's writes go nowhere. During the start-up (until configured()), each 'W' and 'B' record
 //    waits for the driver's own write or baud change, so replies follow the requests that caused them
 //    whatever the pace; a write that differs from the recorded one is counted. After the start-up 'W'
@@ -15,6 +16,7 @@
 #define ROMEO_CORE_REPLAY_LINE_H
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -53,6 +55,7 @@ public:
   int baud() const override;
   void flushInput() override {}  // the capture holds only what was read after any flush
   std::string describe() const override { return "replay '" + path_ + "'"; }
+  void interrupt() override;
   ReplayStats stats() const;
   double rate() const { return rate_; }
 
@@ -73,6 +76,8 @@ private:
   /// Wall time at which a record of capture time t is due.
   Clock::time_point due(std::int64_t t_ns) const;
   void anchor(Clock::time_point wall, std::int64_t t_ns);
+  /// Sleeps until `until` unless interrupted; false if interrupted.
+  bool sleepUntil(Clock::time_point until);
   [[noreturn]] void ended();
 
   std::string path_;
@@ -82,6 +87,8 @@ private:
   bool at_end_ = false;
 
   mutable std::mutex mutex_;  ///< stats_, open_, baud_: read from other threads
+  std::condition_variable wake_;
+  bool interrupted_ = false;  ///< sticky: the session is stopping
   ReplayStats stats_;
   bool open_ = false;
   int baud_ = 0;
@@ -91,9 +98,6 @@ private:
   std::deque<std::string> writes_;   ///< start-up writes not yet matched with a 'W' record
   std::deque<int> bauds_;            ///< start-up baud changes not yet matched with a 'B' record
   std::size_t chunk_pos_ = 0;        ///< bytes of the current 'R' record already delivered
-  std::int64_t last_read_ns_ = 0;    ///< capture time of the last 'R' record delivered
-  bool have_last_read_ = false;
-  bool gap_reported_ = false;        ///< the timeout for the gap before the next 'R' was returned
   Clock::time_point anchor_wall_;
   std::int64_t anchor_ns_ = 0;
 };

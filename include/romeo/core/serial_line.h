@@ -72,6 +72,8 @@ public:
   /// Tells the line that its device is configured and streams from now on (recorded; a replay stops
   /// holding its records for the driver's start-up writes).
   void configured();
+  /// Ends a read() waiting on another thread early (it returns 0); the session calls it to stop.
+  virtual void interrupt() {}
 
   virtual bool isOpen() const = 0;
   /// The device path, or the capture file a replay reads.
@@ -100,6 +102,7 @@ protected:
 private:
   CaptureWriter* capture_ = nullptr;
   std::atomic<std::uint64_t> bytes_read_{ 0 }, bytes_written_{ 0 };
+  bool data_since_timeout_ = false;  ///< reader thread: the next timeout is recorded as an Idle
 };
 
 }  // namespace romeo

@@ -8,6 +8,7 @@
 #ifndef ROMEO_ROS_DCX_DRIVER_H
 #define ROMEO_ROS_DCX_DRIVER_H
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -21,6 +22,7 @@
 #include "romeo/core/serial_session.h"
 #include "romeo/ros/command_input.h"
 #include "romeo/ros/dcx_publisher.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/serial_params.h"
@@ -35,6 +37,7 @@ struct DcxDriverConfig
   /// From config/vehicle.yaml, as the simulator reads it: limits and cmd_timeout for the guard,
   /// control_period for the set-points, geometry and encoder resolution for the joint states.
   MotionConfig motion;
+  DriverDiagnosticsConfig diagnostics;  ///< diagnostic_period; expected_rate (default 1/control_period)
 };
 
 /// Reads and validates the parameters; throws ConfigError naming the parameter.
@@ -53,6 +56,7 @@ private:
   void controlCb(const ros::TimerEvent& event);
   void publish(const dcx::Feedback& feedback, const ros::Time& arrival);
   void reportStatus(std::uint16_t status, std::uint32_t seq, double now);
+  void controllerStatus(DiagnosticStatus& status);
 
   DcxDriverConfig config_;
   std::string log_name_;
@@ -69,7 +73,11 @@ private:
   LogThrottle error_log_{ 10.0 }, fault_log_{ 5.0 }, watchdog_log_{ 5.0 }, rejected_log_{ 5.0 };
   SessionLogger logger_;
   StreamDcxLink link_;
+  // The controller's last feedback, for diagnostics (written by the reader thread).
+  std::atomic<int> last_status_{ -1 };  ///< kStatus* bits; -1 none since connecting
+  std::atomic<std::uint32_t> last_seq_{ 0 };
   SerialSession session_;  ///< stopped (joined) before anything it calls goes away
+  DriverDiagnostics diagnostics_;
   ros::Timer timer_;
 };
 

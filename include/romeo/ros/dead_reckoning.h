@@ -13,6 +13,7 @@
 #include "romeo/DcxState.h"
 #include "romeo/core/odometry_integrator.h"
 #include "romeo/ros/barrier_member.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
@@ -24,6 +25,8 @@ struct DeadReckoningConfig
   OdometryConfig odometry;
   bool use_gyro = false;   ///< take heading from the `gyro` topic (sensor_msgs/Imu angular_velocity.z)
   bool publish_tf = true;  ///< broadcast odom -> base_link
+  /// diagnostic_period; expected_rate of odom (default 20 Hz: the dcx rate, 1/control_period of vehicle.yaml)
+  DriverDiagnosticsConfig diagnostics;
 };
 
 /// Reads and validates the odometry parameters from the private node handle.
@@ -42,6 +45,7 @@ private:
   /// Integrates the held dcx samples the gyro data now covers, oldest first.
   void drain();
   void integrate(const DcxState& msg);
+  void odometryStatus(DiagnosticStatus& status);
 
   DeadReckoningConfig config_;
   RobotFrames frames_;
@@ -54,6 +58,10 @@ private:
   ros::Subscriber dcx_sub_, gyro_sub_;
   ros::Publisher odom_pub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
+  std::uint64_t ignored_ = 0;  ///< dcx samples not integrated (non-finite, repeated stamp)
+  std::uint64_t resets_ = 0;   ///< stamps that went back
+  Diagnostics diagnostics_;
+  Rate rate_;
 };
 
 }  // namespace romeo

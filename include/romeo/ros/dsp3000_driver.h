@@ -14,6 +14,7 @@
 
 #include "romeo/core/dsp3000.h"
 #include "romeo/core/serial_session.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/gyro_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/serial_params.h"
@@ -28,6 +29,7 @@ struct Dsp3000DriverConfig
   double variance = 0.0;            ///< (rad/s)² published as angular_velocity_covariance[8]
   double range_dps = 375.0;         ///< input range: a reading at or beyond it is marked saturated
   std::string link = "gyro_link";   ///< the gyro's URDF link: the frame id
+  DriverDiagnosticsConfig diagnostics;  ///< diagnostic_period; expected_rate (default gyro.yaml's rate_hz)
 };
 
 /// Reads and validates the parameters (the gyro.yaml figures give the variance).
@@ -55,7 +57,8 @@ private:
   std::uint64_t errors_seen_ = 0, faults_ = 0;
   LogThrottle error_log_{ 10.0 }, fault_log_{ 5.0 }, saturation_log_{ 5.0 };
   SessionLogger logger_;
-  SerialSession session_;  ///< last: stopped (joined) before anything it calls goes away
+  SerialSession session_;  ///< stopped (joined) before anything it calls goes away
+  DriverDiagnostics diagnostics_;
 };
 
 }  // namespace romeo

@@ -1,7 +1,8 @@
 // An emulator's serial line on the ROS side: opens the EmulatedPort when the emulator starts, sets
 // ~slave_path (the pseudo-terminal, e.g. /dev/pts/3) and logs it with the symlink, offers the service
 // ~connected (std_srvs/SetBool: false unplugs the line, true plugs it in again on a new
-// pseudo-terminal behind the same symlink), and warns when the line cannot keep up.
+// pseudo-terminal behind the same symlink), warns when the line cannot keep up, and reports the line on
+// /diagnostics as "<emulator>: line" (docs/diagnostics.md).
 #ifndef ROMEO_ROS_EMULATED_LINE_H
 #define ROMEO_ROS_EMULATED_LINE_H
 
@@ -13,6 +14,7 @@
 
 #include "romeo/core/emulated_port.h"
 #include "romeo/core/log_throttle.h"
+#include "romeo/ros/diagnostics.h"
 
 namespace romeo
 {
@@ -21,7 +23,8 @@ class EmulatedLine
 {
 public:
   /// pnh: the emulator's private node handle; device: what it emulates, for the log ("NMEA GPS").
-  /// Throws SerialError when the pseudo-terminal or the symlink cannot be made.
+  /// Throws SerialError when the pseudo-terminal or the symlink cannot be made, ConfigError for a bad
+  /// diagnostic_period.
   EmulatedLine(ros::NodeHandle pnh, const EmulatedPortConfig& config, EmulatedPort::Receiver receiver,
                const std::string& log_name, const std::string& device);
   ~EmulatedLine();
@@ -37,6 +40,7 @@ public:
 private:
   bool connectedCb(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   void announce();
+  void lineStatus(DiagnosticStatus& status);
 
   ros::NodeHandle pnh_;
   EmulatedPortConfig config_;
@@ -44,7 +48,9 @@ private:
   std::mutex log_mutex_;
   LogThrottle drop_log_{ 5.0 };
   ros::ServiceServer connected_srv_;
-  EmulatedPort port_;  ///< last: its threads are joined before anything they may use goes away
+  std::uint64_t dropped_reported_ = 0;  ///< messages_dropped at the last diagnostics report
+  EmulatedPort port_;  ///< its threads are joined before anything they may use goes away
+  Diagnostics diagnostics_;
 };
 
 }  // namespace romeo

@@ -10,6 +10,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/gps_publisher.h"
 #include "romeo/ros/gps_truth_model.h"
 #include "romeo/ros/params.h"
@@ -24,8 +25,9 @@ class GpsSimulator
 public:
   /// nh: the robot's namespace; mount: the antenna in base_link (m); frames: world and prefix.
   /// Builds the model once, so a bad configuration fails here rather than at the first message.
+  /// diagnostic_period (readDiagnosticPeriod): "<log_name>: gps/fix rate" at rate_hz.
   GpsSimulator(ros::NodeHandle nh, const GpsSimulatorConfig& config, const Eigen::Isometry3d& mount,
-               const RobotFrames& frames, const std::string& log_name);
+               const RobotFrames& frames, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);
@@ -33,6 +35,8 @@ private:
   std::string log_name_;
   GpsTruthModel model_;
   GpsPublisher publisher_;
+  Diagnostics diagnostics_;
+  Rate rate_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 

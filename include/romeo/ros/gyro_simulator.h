@@ -10,6 +10,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/gyro_publisher.h"
 #include "romeo/ros/gyro_truth_model.h"
 #include "romeo/ros/params.h"
@@ -23,8 +24,9 @@ class GyroSimulator
 {
 public:
   /// nh: the robot's namespace; mount: the gyro in base_link; frames: the prefix for the frame id.
+  /// diagnostic_period (readDiagnosticPeriod): "<log_name>: gyro rate" at rate_hz.
   GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
-                const RobotFrames& frames, const std::string& log_name);
+                const RobotFrames& frames, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);
@@ -32,6 +34,8 @@ private:
   std::string log_name_;
   GyroTruthModel model_;
   GyroPublisher publisher_;
+  Diagnostics diagnostics_;
+  Rate rate_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 

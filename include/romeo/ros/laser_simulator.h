@@ -11,6 +11,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/laser_publisher.h"
 #include "romeo/ros/laser_truth_model.h"
 #include "romeo/ros/params.h"
@@ -23,8 +24,11 @@ namespace romeo
 class LaserSimulator
 {
 public:
+  /// diagnostic_period (readDiagnosticPeriod): "<log_name>: scan rate" at the laser's rate (OK while
+  /// nobody subscribes: nothing is cast then).
   LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config, const RobotFrames& frames,
-                 std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name);
+                 std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name,
+                 double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);
@@ -32,6 +36,8 @@ private:
   LaserTruthModel model_;
   LaserPublisher publisher_;
   std::vector<float> ranges_;
+  Diagnostics diagnostics_;
+  Rate rate_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 

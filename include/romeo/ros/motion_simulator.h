@@ -12,6 +12,7 @@
 #ifndef ROMEO_ROS_MOTION_SIMULATOR_H
 #define ROMEO_ROS_MOTION_SIMULATOR_H
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,7 @@
 #include "romeo/ros/barrier_member.h"
 #include "romeo/ros/command_input.h"
 #include "romeo/ros/dcx_publisher.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/urdf_mount.h"
@@ -40,9 +42,10 @@ class MotionSimulator
 {
 public:
   /// nh: the robot's namespace (topics); config validated; frames from RobotFrames::read; robot_id and
-  /// body: how the other vehicles' sensors in this manager see this one.
+  /// body: how the other vehicles' sensors in this manager see this one. diagnostic_period
+  /// (readDiagnosticPeriod): "<log_name>: simulation", the achieved real-time factor and the watchdog.
   MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
-                  const std::string& log_name, int robot_id, const BodyBox& body);
+                  const std::string& log_name, int robot_id, const BodyBox& body, double diagnostic_period = 0.0);
   ~MotionSimulator();
 
 private:
@@ -51,6 +54,7 @@ private:
   void step(const ros::Time& stamp);
   void publishTruth(const ros::Time& stamp);
   void postTruth(const ros::Time& stamp);
+  void simulationStatus(DiagnosticStatus& status);
 
   /// Most skipped timer ticks made up in one callback (1 s of 0.01 s steps); more is a new clock.
   static constexpr std::int64_t kMaxCatchUp = 100;
@@ -72,6 +76,15 @@ private:
   ros::CallbackQueueInterface* queue_;
   int body_;  ///< handle in the FleetRegistry
   BarrierMember barrier_;
+  // Progress, for diagnostics only (never read by the simulation).
+  std::atomic<std::uint64_t> steps_{ 0 };        ///< physics steps made
+  std::atomic<std::uint64_t> made_up_{ 0 };      ///< of which the timer made up after falling behind
+  std::atomic<std::int64_t> last_step_ns_{ -1 }; ///< stamp of the last step
+  bool lockstep_ = false;                         ///< the last step came from an in-process SimClock
+  std::uint64_t reported_steps_ = 0;
+  std::int64_t reported_step_ns_ = -1;
+  ros::WallTime reported_wall_;
+  Diagnostics diagnostics_;
 };
 
 }  // namespace romeo

@@ -15,6 +15,7 @@
 #include "romeo/core/nmea_fix.h"
 #include "romeo/core/nmea_gnss.h"
 #include "romeo/core/serial_session.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/gps_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/serial_params.h"
@@ -30,6 +31,7 @@ struct NmeaGpsDriverConfig
   nmea::FixCombinerConfig combiner;  ///< σ per fix quality for the HDOP fallback (defaults: docs/protocols.md)
   bool use_receiver_time = true;     ///< stamp = the fix's UTC time (nearest day to arrival); false: arrival
   std::string link = "gps_link";     ///< the antenna's URDF link: the frame id
+  DriverDiagnosticsConfig diagnostics;  ///< diagnostic_period; expected_rate (default 5 Hz, config/gps.yaml's)
 };
 
 /// Reads and validates the parameters; throws ConfigError naming the parameter.
@@ -58,7 +60,8 @@ private:
   std::uint64_t errors_seen_ = 0;
   LogThrottle error_log_{ 10.0 };
   SessionLogger logger_;
-  SerialSession session_;  ///< last: stopped (joined) before anything it calls goes away
+  SerialSession session_;  ///< stopped (joined) before anything it calls goes away
+  DriverDiagnostics diagnostics_;
 };
 
 }  // namespace romeo

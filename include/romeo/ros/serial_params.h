@@ -1,7 +1,8 @@
 // The serial-line parameters of the hardware drivers and the emulators, and how a driver logs what
 // happens on its line.
 //   driver:   port (path), baud, retry_initial, retry_max, retry_factor (s, s, -), data_timeout (s),
-//             open_grace, error_repeat (s)
+//             open_grace, error_repeat (s), capture (file to record the line into), replay (capture file
+//             to read instead of the port), replay_rate (1 captured pace, 0 as fast as possible)
 //   emulator: port (the symlink it creates: the driver's port), baud, queue_limit
 #ifndef ROMEO_ROS_SERIAL_PARAMS_H
 #define ROMEO_ROS_SERIAL_PARAMS_H
@@ -25,7 +26,8 @@ SerialSessionConfig readSerialSessionConfig(const ros::NodeHandle& private_nh, i
 EmulatedPortConfig readEmulatedPortConfig(const ros::NodeHandle& private_nh, int default_baud);
 
 /// Logs a SerialSession's reports: ERROR when the port cannot be opened, is lost or the device does
-/// not come up, WARN when the line falls silent, INFO when connected or waiting (open_grace). While the same failure repeats
+/// not come up, WARN when the line falls silent, INFO when connected, waiting (open_grace) or a replay
+/// has finished. While the same failure repeats
 /// it is logged the first time and then at most once per repeat_period (s), with the attempt count.
 class SessionLogger
 {

@@ -13,6 +13,7 @@
 #include <ros/ros.h>
 
 #include "romeo/core/serial_session.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/core/sick_lms.h"
 #include "romeo/core/sick_lms_startup.h"
 #include "romeo/ros/laser_publisher.h"
@@ -29,6 +30,9 @@ struct SickLmsDriverConfig
   SickLmsStartupConfig startup;    ///< angle, resolution, units (mm), reply_timeout
   double range_min = 0.1;          ///< m; closer readings are published as -Inf
   std::string link = "laser_link"; ///< the laser's URDF link: the frame id
+  /// diagnostic_period; expected_rate (default: what the line carries, 1/scan_time of the start-up's setup)
+  DriverDiagnosticsConfig diagnostics;
+  bool expected_rate_given = false;  ///< `expected_rate` was set: kept after the start-up
 };
 
 /// Reads and validates the parameters; throws ConfigError naming the parameter.
@@ -52,6 +56,7 @@ public:
 
 private:
   void handle(const std::vector<sick_lms::Frame>& frames);
+  void noteStartup(const sick_lms::ParserStats& before);
 
   SickLmsDriverConfig config_;
   std::string log_name_;
@@ -62,9 +67,12 @@ private:
   double range_max_ = 0.0;
   std::vector<float> ranges_;
   std::uint64_t errors_seen_ = 0;
+  /// Errors and garbage of the start-ups' baud searches (reader thread): not counted in diagnostics.
+  std::uint64_t startup_crc_ = 0, startup_errors_ = 0, startup_garbage_ = 0;
   LogThrottle error_log_{ 10.0 };
   SessionLogger logger_;
-  SerialSession session_;  ///< last: stopped (joined) before anything it calls goes away
+  SerialSession session_;  ///< stopped (joined) before anything it calls goes away
+  DriverDiagnostics diagnostics_;
 };
 
 }  // namespace romeo

@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 
 #include "romeo/core/serial_session.h"
+#include "romeo/ros/diagnostics.h"
 #include "romeo/core/sonar_line.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/serial_params.h"
@@ -27,6 +28,7 @@ struct SonarDriverConfig
   double field_of_view = 25.0 * M_PI / 180.0;  ///< rad, full cone, as published
   double range_min = 0.15;             ///< m
   double range_max = 6.0;              ///< m
+  DriverDiagnosticsConfig diagnostics;  ///< diagnostic_period; expected_rate (readings/s: count x sonar.yaml's rate)
 };
 
 /// Reads and validates the parameters (the same names as config/sonar.yaml).
@@ -53,7 +55,8 @@ private:
   std::uint64_t errors_seen_ = 0, strays_ = 0;
   LogThrottle error_log_{ 10.0 }, stray_log_{ 10.0 };
   SessionLogger logger_;
-  SerialSession session_;  ///< last: stopped (joined) before anything it calls goes away
+  SerialSession session_;  ///< stopped (joined) before anything it calls goes away
+  DriverDiagnostics diagnostics_;
 };
 
 }  // namespace romeo

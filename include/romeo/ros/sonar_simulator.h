@@ -11,6 +11,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/ros/diagnostics.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/sonar_publisher.h"
 #include "romeo/ros/sonar_truth_model.h"
@@ -26,10 +27,11 @@ SonarPublisherConfig sonarPublisherConfig(const SonarConfig& sonar, const RobotF
 class SonarSimulator
 {
 public:
-  /// mounts: base_link -> sonar_<i>_link for i < config.count.
+  /// mounts: base_link -> sonar_<i>_link for i < config.count. diagnostic_period (readDiagnosticPeriod):
+  /// "<log_name>: sonar rate", readings of all sonars at count x rate (OK while nobody subscribes).
   SonarSimulator(ros::NodeHandle nh, const SonarSimConfig& config, const RobotFrames& frames,
                  std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
-                 const std::string& log_name);
+                 const std::string& log_name, double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);
@@ -37,6 +39,8 @@ private:
   SonarTruthModel model_;
   SonarPublisher publisher_;
   std::vector<float> ranges_;
+  Diagnostics diagnostics_;
+  Rate rate_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 
