@@ -219,6 +219,10 @@ foreach(tool scene_to_bt occupancy_to_bt)
   target_link_libraries(${tool} romeo_map_input)
   target_compile_options(${tool} PRIVATE ${ROMEO_WARNINGS})
 endforeach()
+# `rosrun romeo capture_info FILE [--records]`: checks a line capture and prints what it holds.
+add_executable(capture_info src/tools/capture_info.cpp)
+target_link_libraries(capture_info romeo_core)
+target_compile_options(capture_info PRIVATE ${ROMEO_WARNINGS})
 add_executable(caster_benchmark src/tools/caster_benchmark.cpp)
 target_link_libraries(caster_benchmark romeo_core Threads::Threads)
 target_compile_options(caster_benchmark PRIVATE ${ROMEO_WARNINGS})
@@ -228,7 +232,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark
+install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark capture_info
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,16 +1,32 @@
 <!-- One ROMEO-4R vehicle's hardware nodelets, loaded into an existing nodelet manager: the DCX controller,
      GPS, gyro, laser and sonar drivers on serial ports, the odometry and robot_state_publisher.
-     Included by hw.launch (the vehicle) and hil.launch (the same drivers reading emulated devices).
+     Included by hw.launch (the vehicle), hil.launch (the same drivers reading emulated devices) and
+     replay.launch (the same drivers reading recorded captures).
      Everything lives in namespace romeo<robot_id>; frames are romeo<robot_id>/...; topics as sim.launch. -->
 <launch>
   <arg name="robot_id" default="1"/>
   <arg name="manager" default="manager"/>          <!-- nodelet manager, resolved inside the robot namespace -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
   <arg name="use_gyro" default="true"/>            <!-- odometry heading from the gyro topic -->
+  <arg name="dcx" default="true"/>
   <arg name="gps" default="true"/>
   <arg name="gyro" default="true"/>
   <arg name="laser" default="true"/>
   <arg name="sonar" default="true"/>
+  <arg name="odometry" default="true"/>
+  <!-- s between two reports on /diagnostics (docs/diagnostics.md); 0: no diagnostics. Set for the namespace. -->
+  <arg name="diagnostic_period" default="1.0"/>
+  <!-- Line captures (docs/protocols.md, "Line captures"): a folder to record every driver's line into
+       (<capture_dir>/<ns>_<device>-<date>-<time>.rlc; empty: none), or one capture file per driver to read
+       instead of its port, at replay_rate (1 the captured pace, 0 as fast as possible). -->
+  <arg name="capture_dir" default=""/>
+  <arg name="dcx_replay" default=""/>
+  <arg name="gps_replay" default=""/>
+  <arg name="gyro_replay" default=""/>
+  <arg name="laser_replay" default=""/>
+  <arg name="sonar_replay" default=""/>
+  <arg name="replay_rate" default="1.0"/>
+  <arg name="capture_name" value="%Y%m%d-%H%M%S.rlc"/>
   <!-- s after start during which a missing port is expected (hil.launch: the emulators are starting) and
        logged as INFO; on the vehicle 0: a missing port is an ERROR at once. -->
   <arg name="open_grace" default="0.0"/>
@@ -30,22 +46,31 @@
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
     <param name="frame_prefix" value="$(arg ns)"/>
+    <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
 
-    <node pkg="nodelet" type="nodelet" name="dcx_driver" args="load romeo/DcxDriver $(arg manager)" output="screen">
+    <node if="$(arg dcx)" pkg="nodelet" type="nodelet" name="dcx_driver" args="load romeo/DcxDriver $(arg manager)"
+          output="screen">
       <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>
+      <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_dcx-$(arg capture_name)"/>
+      <param if="$(eval dcx_replay != '')" name="replay" value="$(arg dcx_replay)"/>
+      <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg dcx_port)"/>
       <param name="baud" type="int" value="$(arg dcx_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
       <param name="error_repeat" type="double" value="$(arg error_repeat)"/>
     </node>
 
-    <node pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)" output="screen">
+    <node if="$(arg odometry)" pkg="nodelet" type="nodelet" name="odometry" args="load romeo/Odometry $(arg manager)"
+          output="screen">
       <rosparam file="$(find romeo)/config/odometry.yaml" command="load"/>
       <param name="use_gyro" value="$(arg use_gyro)"/>
     </node>
 
     <node if="$(arg gps)" pkg="nodelet" type="nodelet" name="gps_driver" args="load romeo/NmeaGpsDriver $(arg manager)"
           output="screen">
+      <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_gps-$(arg capture_name)"/>
+      <param if="$(eval gps_replay != '')" name="replay" value="$(arg gps_replay)"/>
+      <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg gps_port)"/>
       <param name="baud" type="int" value="$(arg gps_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
@@ -55,6 +80,9 @@
     <node if="$(arg gyro)" pkg="nodelet" type="nodelet" name="gyro_driver"
           args="load romeo/Dsp3000GyroDriver $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/gyro.yaml" command="load"/>  <!-- datasheet figures: the variance -->
+      <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_gyro-$(arg capture_name)"/>
+      <param if="$(eval gyro_replay != '')" name="replay" value="$(arg gyro_replay)"/>
+      <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg gyro_port)"/>
       <param name="baud" type="int" value="$(arg gyro_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
@@ -63,6 +91,9 @@
 
     <node if="$(arg laser)" pkg="nodelet" type="nodelet" name="laser_driver" args="load romeo/SickLmsDriver $(arg manager)"
           output="screen">
+      <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_laser-$(arg capture_name)"/>
+      <param if="$(eval laser_replay != '')" name="replay" value="$(arg laser_replay)"/>
+      <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg laser_port)"/>
       <param name="baud" type="int" value="$(arg laser_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>
@@ -75,6 +106,9 @@
     <node if="$(arg sonar)" pkg="nodelet" type="nodelet" name="sonar_driver" args="load romeo/SonarDriver $(arg manager)"
           output="screen">
       <rosparam file="$(find romeo)/config/sonar.yaml" command="load"/>  <!-- count, field of view, ranges -->
+      <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_sonar-$(arg capture_name)"/>
+      <param if="$(eval sonar_replay != '')" name="replay" value="$(arg sonar_replay)"/>
+      <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg sonar_port)"/>
       <param name="baud" type="int" value="$(arg sonar_baud)"/>
       <param name="open_grace" type="double" value="$(arg open_grace)"/>

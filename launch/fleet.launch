@@ -23,6 +23,9 @@
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
+  <!-- s between reports on /diagnostics per nodelet (docs/diagnostics.md); 0: none. While nobody subscribes
+       to /diagnostics nothing is computed, so the default costs a fleet almost nothing. -->
+  <arg name="diagnostic_period" default="1.0"/>
   <arg name="params" default="true"/>
   <arg name="rviz" default="false"/>             <!-- open rviz on the whole fleet (fleet_rviz builds its config) -->            <!-- false: the fleet parameters are already loaded (second manager) -->
 
@@ -56,6 +59,7 @@
     <param name="world_markers" value="$(arg world_markers)"/>
     <param name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
     <param name="num_worker_threads" type="int" value="$(arg threads)"/>
+    <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
     <rosparam param="ids" subst_value="true">$(arg ids)</rosparam>
     <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>

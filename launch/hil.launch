@@ -27,6 +27,9 @@
   <arg name="sonar_driver" default="true"/>
   <arg name="paths" default="true"/>            <!-- display support, as in sim.launch: path/* for rviz -->
   <arg name="port_dir" default="/tmp"/>         <!-- where the emulators' port symlinks go -->
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics; 0: none -->
+  <!-- Record every driver's line into this folder (<ns>_<device>-<date>-<time>.rlc) for replay.launch. -->
+  <arg name="capture_dir" default=""/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
@@ -76,6 +79,8 @@
     <arg name="ns" value="$(arg ns)"/>
     <arg name="use_gyro" value="$(arg use_gyro)"/>
     <arg name="open_grace" value="10.0"/>
+    <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
+    <arg name="capture_dir" value="$(arg capture_dir)"/>
     <arg name="gps" value="$(eval arg('gps') and arg('gps_driver'))"/>
     <arg name="gyro" value="$(eval arg('gyro') and arg('gyro_driver'))"/>
     <arg name="laser" value="$(eval arg('laser') and arg('laser_driver'))"/>

@@ -22,6 +22,9 @@
   <arg name="laser_baud" default="38400"/>
   <arg name="sonar_port" default="/dev/ttyUSB4"/>
   <arg name="sonar_baud" default="38400"/>
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics; 0: none -->
+  <!-- Record every line into this folder (<ns>_<device>-<date>-<time>.rlc) for replay.launch; empty: none. -->
+  <arg name="capture_dir" default=""/>
 
   <node ns="$(arg ns)" pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen">
     <param name="num_worker_threads" value="2"/>

@@ -23,6 +23,7 @@
   <arg name="rviz" default="false"/>            <!-- open rviz on this vehicle (sim.launch is headless by default) -->
   <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics (docs/diagnostics.md); 0: none -->
 
   <!-- Before any node starts, so that every node picks it up. -->
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -48,6 +49,7 @@
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="paths" value="$(arg paths)"/>
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
   </include>
 
   <!-- Time starts once every nodelet of the vehicle is in the lockstep barrier (so that runs replay). -->

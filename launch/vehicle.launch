@@ -18,10 +18,12 @@
   <arg name="scenario" default=""/>             <!-- YAML with `commands: [[t, speed, curvature], ...]` to play onto cmd -->
   <arg name="paths" default="true"/>            <!-- display support: path/ground_truth, path/odom, path/gps for rviz -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics; 0: none -->
 
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
     <param name="frame_prefix" value="$(arg ns)"/>
+    <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
 
     <node pkg="nodelet" type="nodelet" name="motion" args="load romeo/MotionSimulator $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>

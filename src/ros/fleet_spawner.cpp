@@ -108,6 +108,9 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
   readParam(pnh, "truth_tf", o.truth_tf);
   readParam(pnh, "world_markers", o.world_markers);
   readParam(pnh, "robot_state_publisher", o.robot_state_publisher);
+  readParam(pnh, "diagnostic_period", o.diagnostic_period);
+  if (o.diagnostic_period != 0.0)
+    requireInRange("diagnostic_period", o.diagnostic_period, 0.1, 60.0);
   XmlRpcValue ids;
   if (pnh.getParam("ids", ids))
   {
@@ -132,6 +135,7 @@ void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue 
   const std::string base = ns(e.vehicle.id);
   ros::param::set(base + "/robot_description", robot_description);
   ros::param::set(base + "/frame_prefix", base.substr(1));
+  ros::param::set(base + "/diagnostic_period", o.diagnostic_period);
   for (const auto& n : vehicleNodelets())
   {
     XmlRpcValue p = defaults.hasMember(n.first) ? defaults[n.first] : XmlRpcValue();

@@ -1,10 +1,12 @@
 // Two runs of the same scenario (a 2-vehicle fleet with scripted commands, simulated time, same seed) give
 // bit-identical message streams on every topic: each stream (topic and publisher; /tf per child frame)
-// is compared message by message, byte for byte, up to a cut-off time.
+// is compared message by message, byte for byte, up to a cut-off time. The first run also listens to
+// /diagnostics (wall-time health reports, filled only while someone listens): the streams must not care.
 #include <map>
 #include <string>
 #include <vector>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 #include <rosgraph_msgs/Clock.h>
@@ -49,7 +51,8 @@ std::vector<std::uint8_t> serialize(const M& m)
   return b;
 }
 
-Streams record()
+/// diagnostics: also subscribe to /diagnostics; *statuses counts what arrived.
+Streams record(bool diagnostics, std::size_t* statuses = nullptr)
 {
   Streams streams;
   const std::string fleet = std::string(ROMEO_TEST_DATA) + "/fleet/determinism.yaml";
@@ -82,6 +85,12 @@ Streams record()
             for (const auto& tf : e.getMessage()->transforms)
               streams[std::string(topic) + "|" + e.getPublisherName() + "|" + tf.child_frame_id].push_back(
                   Stamped{ tf.header.stamp.toSec(), serialize(tf) });
+          }));
+    if (diagnostics)
+      subs.push_back(nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+          "/diagnostics", 1000, [statuses](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+            if (statuses)
+              *statuses += m->status.size();
           }));
     subs.push_back(nh.subscribe<rosgraph_msgs::Clock>("/clock", 100000, [&](const rosgraph_msgs::Clock::ConstPtr& c) {
       clock = c->clock.toSec();
@@ -139,9 +148,11 @@ Streams record()
 
 TEST(Determinism, TwoRunsPublishBitIdenticalStreams)
 {
-  const Streams a = record();
-  const Streams b = record();
+  std::size_t statuses = 0;
+  const Streams a = record(true, &statuses);
+  const Streams b = record(false);
   ASSERT_FALSE(a.empty());
+  EXPECT_GT(statuses, 50u) << "the first run's diagnostics were not running";
   std::size_t compared = 0, streams = 0;
   for (const auto& kv : a)
   {

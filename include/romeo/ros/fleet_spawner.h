@@ -33,6 +33,7 @@ struct FleetOptions
   bool use_gyro = true, laser = true, sonar = true, gps = true, gyro = true, truth_tf = true;
   bool world_markers = true;
   bool robot_state_publisher = true;
+  double diagnostic_period = 1.0;  ///< s between reports on /diagnostics, set per vehicle; 0: none
   std::vector<int> ids;          ///< only these vehicles (empty: all), to split a fleet over managers
 };
 
