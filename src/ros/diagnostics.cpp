@@ -1,11 +1,13 @@
 #include "romeo/ros/diagnostics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 
 #include "romeo/core/config_check.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/queue_call.h"
 
 namespace romeo
 {
@@ -68,6 +70,76 @@ void Rate::setExpected(double hz)
   task_->expected = hz;
 }
 
+// --- DiagnosticsClock ---
+
+DiagnosticsClock& DiagnosticsClock::instance()
+{
+  static DiagnosticsClock clock;
+  return clock;
+}
+
+DiagnosticsClock::~DiagnosticsClock()
+{
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (thread_.joinable())
+    thread_.join();
+}
+
+int DiagnosticsClock::add(double period, ros::CallbackQueueInterface* queue, std::uint64_t owner,
+                          std::function<void()> fn)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  // On the period's grid of the steady clock: every entry of a period fires at the same instants.
+  const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+  const double next = (std::floor(now / period) + 1.0) * period;
+  Entry e{ period,
+           Clock::time_point(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(next))),
+           queue, owner, std::move(fn) };
+  const int id = next_id_++;
+  entries_.emplace(id, std::move(e));
+  if (!thread_.joinable())
+    thread_ = std::thread([this] { run(); });
+  wake_.notify_all();
+  return id;
+}
+
+void DiagnosticsClock::remove(int id)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  entries_.erase(id);
+}
+
+void DiagnosticsClock::run()
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stop_)
+  {
+    Clock::time_point soonest = Clock::now() + std::chrono::seconds(60);
+    for (const auto& kv : entries_)
+      soonest = std::min(soonest, kv.second.next);
+    wake_.wait_until(lock, soonest);
+    if (stop_)
+      break;
+    const Clock::time_point now = Clock::now();
+    for (auto& kv : entries_)
+    {
+      Entry& e = kv.second;
+      if (e.next > now)
+        continue;
+      // Under the lock: once remove() has returned, nothing more is queued for the entry.
+      queueCall(e.queue, e.owner, e.fn);
+      const auto step = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(e.period));
+      e.next += step;
+      if (e.next <= now)  // fell behind (a suspended process): on the grid again, no burst
+        e.next = now + step - (now - e.next) % step;
+    }
+  }
+}
+
 // --- Diagnostics ---
 
 Diagnostics::Diagnostics(ros::NodeHandle nh, const std::string& name, const std::string& hardware_id, double period)
@@ -75,9 +147,20 @@ Diagnostics::Diagnostics(ros::NodeHandle nh, const std::string& name, const std:
 {
   if (!enabled())
     return;
-  // Advertising a topic this process already publishes costs no master call; it tells who listens.
-  probe_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1);
-  timer_ = nh_.createWallTimer(ros::WallDuration(period_), [this](const ros::WallTimerEvent&) { timerCb(); });
+  // Advertising a topic this process already publishes costs no master call; it tells who listens. The
+  // process's first advertisement sets the outgoing queue of the shared publication: every component of
+  // the process reports at the same instant, so it must hold them all (the updater asks for 1).
+  probe_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1000);
+  clock_id_ = DiagnosticsClock::instance().add(period_, nh_.getCallbackQueue(), reinterpret_cast<std::uint64_t>(this),
+                                               [this] { update(); });
+}
+
+Diagnostics::~Diagnostics()
+{
+  if (clock_id_ < 0)
+    return;
+  DiagnosticsClock::instance().remove(clock_id_);
+  nh_.getCallbackQueue()->removeByID(reinterpret_cast<std::uint64_t>(this));
 }
 
 void Diagnostics::add(const std::string& task, Fill fill)
@@ -108,7 +191,7 @@ Rate Diagnostics::addRate(const std::string& task, double hz, Idle idle)
   return r;
 }
 
-void Diagnostics::timerCb()
+void Diagnostics::update()
 {
   // Nobody listens: nothing is filled or sent (a fleet of 1000 vehicles pays a timer tick per component).
   if (probe_.getNumSubscribers() == 0)

@@ -1,18 +1,25 @@
 // A component's health on /diagnostics (diagnostic_msgs/DiagnosticArray) through diagnostic_updater:
 // statuses named "<nodelet>: <task>" (e.g. "romeo1/gps_driver: connection") with the device's port, or
 // the simulated sensor's frame, as hardware_id. Names, fields and levels: docs/diagnostics.md.
-// Cost and determinism: statuses are filled on a wall-clock timer every diagnostic_period (1 s), in the
-// component's own callback queue, only while /diagnostics has a subscriber (until the first one, not
-// even the updater exists); a message costs one FrequencyStatus::tick() (a mutex and a counter). Nothing
-// here reads or writes what the simulation computes, so the topics are the same bytes with or without it.
-// diagnostic_period 0 turns it all off.
+// Cost and determinism: every diagnostic_period (1 s of steady wall time) one thread per process
+// (DiagnosticsClock) hands each component's update to the component's own callback queue, where the
+// statuses are filled only while /diagnostics has a subscriber (until the first one, not even the updater
+// exists); a message costs one FrequencyStatus::tick() (a mutex and a counter). Not a roscpp timer per
+// component: roscpp re-sorts its timer list, comparing by linear look-ups, at every event, which for a
+// fleet's hundreds of components costs more than the vehicles. Nothing here reads or writes what the
+// simulation computes, so the topics are the same bytes with or without it. diagnostic_period 0 turns
+// it all off.
 #ifndef ROMEO_ROS_DIAGNOSTICS_H
 #define ROMEO_ROS_DIAGNOSTICS_H
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <condition_variable>
+#include <map>
 #include <mutex>
+#include <thread>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,6 +68,39 @@ private:
   std::shared_ptr<Task> task_;
 };
 
+/// Calls registered functions every period on their components' callback queues, from one thread per
+/// process; entries of the same period fire together, on a grid of the period.
+class DiagnosticsClock
+{
+public:
+  static DiagnosticsClock& instance();
+  ~DiagnosticsClock();
+  /// fn runs on queue (under owner, for removeByID) every period s. Returns the entry's id.
+  int add(double period, ros::CallbackQueueInterface* queue, std::uint64_t owner, std::function<void()> fn);
+  /// After this returns nothing more is queued for id (what is queued already: removeByID(owner)).
+  void remove(int id);
+
+private:
+  using Clock = std::chrono::steady_clock;
+  struct Entry
+  {
+    double period;
+    Clock::time_point next;
+    ros::CallbackQueueInterface* queue;
+    std::uint64_t owner;
+    std::function<void()> fn;
+  };
+  DiagnosticsClock() = default;
+  void run();
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::map<int, Entry> entries_;
+  int next_id_ = 0;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
 /// One component's statuses.
 class Diagnostics
 {
@@ -73,6 +113,9 @@ public:
   /// (getName(), "/romeo1/gps_driver"); hardware_id: the port, or the simulated sensor's frame.
   /// period from readDiagnosticPeriod(); 0 makes every method a no-op.
   Diagnostics(ros::NodeHandle nh, const std::string& name, const std::string& hardware_id, double period);
+  ~Diagnostics();
+  Diagnostics(const Diagnostics&) = delete;
+  Diagnostics& operator=(const Diagnostics&) = delete;
   bool enabled() const { return period_ > 0.0; }
 
   /// A status named "<name>: <task>", filled each period by fill (on the component's queue).
@@ -81,7 +124,7 @@ public:
   Rate addRate(const std::string& task, double hz, Idle idle = nullptr);
 
 private:
-  void timerCb();
+  void update();
 
   ros::NodeHandle nh_;
   std::string name_, hardware_id_;
@@ -89,7 +132,7 @@ private:
   std::vector<std::pair<std::string, Fill>> tasks_;
   ros::Publisher probe_;  ///< the same /diagnostics publication: who listens
   std::unique_ptr<diagnostic_updater::Updater> updater_;
-  ros::WallTimer timer_;
+  int clock_id_ = -1;
 };
 
 /// Level and summary by a session's state: OK connected (or a replay finished), WARN starting, waiting
