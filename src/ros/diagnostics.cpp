@@ -87,7 +87,11 @@ DiagnosticsClock::~DiagnosticsClock()
   wake_.notify_all();
   if (thread_.joinable())
     thread_.join();
+  // At exit roscpp may already be gone: the publication is not unadvertised then (remove() does it
+  // when the last component goes).
+  probe_.release();
 }
+
 
 int DiagnosticsClock::add(double period, ros::CallbackQueueInterface* queue, std::uint64_t owner,
                           std::function<void()> fn)
@@ -101,6 +105,9 @@ int DiagnosticsClock::add(double period, ros::CallbackQueueInterface* queue, std
            queue, owner, std::move(fn) };
   const int id = next_id_++;
   entries_.emplace(id, std::move(e));
+  if (!probe_)
+    probe_ = std::make_unique<ros::Publisher>(
+        ros::NodeHandle().advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1000));
   if (!thread_.joinable())
     thread_ = std::thread([this] { run(); });
   wake_.notify_all();
@@ -111,6 +118,8 @@ void DiagnosticsClock::remove(int id)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   entries_.erase(id);
+  if (entries_.empty())
+    probe_.reset();
 }
 
 void DiagnosticsClock::run()
@@ -125,13 +134,17 @@ void DiagnosticsClock::run()
     if (stop_)
       break;
     const Clock::time_point now = Clock::now();
+    // Once per wake-up, not per component: a publisher's subscriber count is a linear search of the
+    // process's publications, and a fleet has thousands.
+    const bool listened = probe_ && probe_->getNumSubscribers() > 0;
     for (auto& kv : entries_)
     {
       Entry& e = kv.second;
       if (e.next > now)
         continue;
       // Under the lock: once remove() has returned, nothing more is queued for the entry.
-      queueCall(e.queue, e.owner, e.fn);
+      if (listened)
+        queueCall(e.queue, e.owner, e.fn);
       const auto step = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(e.period));
       e.next += step;
       if (e.next <= now)  // fell behind (a suspended process): on the grid again, no burst
@@ -147,10 +160,6 @@ Diagnostics::Diagnostics(ros::NodeHandle nh, const std::string& name, const std:
 {
   if (!enabled())
     return;
-  // Advertising a topic this process already publishes costs no master call; it tells who listens. The
-  // process's first advertisement sets the outgoing queue of the shared publication: every component of
-  // the process reports at the same instant, so it must hold them all (the updater asks for 1).
-  probe_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1000);
   clock_id_ = DiagnosticsClock::instance().add(period_, nh_.getCallbackQueue(), reinterpret_cast<std::uint64_t>(this),
                                                [this] { update(); });
 }
@@ -193,9 +202,7 @@ Rate Diagnostics::addRate(const std::string& task, double hz, Idle idle)
 
 void Diagnostics::update()
 {
-  // Nobody listens: nothing is filled or sent (a fleet of 1000 vehicles pays a timer tick per component).
-  if (probe_.getNumSubscribers() == 0)
-    return;
+  // Queued only while someone listens (DiagnosticsClock).
   if (!updater_)
   {
     updater_ = std::make_unique<diagnostic_updater::Updater>(nh_, nh_, name_);

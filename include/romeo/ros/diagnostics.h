@@ -2,9 +2,9 @@
 // statuses named "<nodelet>: <task>" (e.g. "romeo1/gps_driver: connection") with the device's port, or
 // the simulated sensor's frame, as hardware_id. Names, fields and levels: docs/diagnostics.md.
 // Cost and determinism: every diagnostic_period (1 s of steady wall time) one thread per process
-// (DiagnosticsClock) hands each component's update to the component's own callback queue, where the
-// statuses are filled only while /diagnostics has a subscriber (until the first one, not even the updater
-// exists); a message costs one FrequencyStatus::tick() (a mutex and a counter). Not a roscpp timer per
+// (DiagnosticsClock) asks once whether /diagnostics has a subscriber and, only then, hands each
+// component's update to the component's own callback queue (until the first subscriber, not even the
+// updaters exist); a message costs one FrequencyStatus::tick() (a mutex and a counter). Not a roscpp timer per
 // component: roscpp re-sorts its timer list, comparing by linear look-ups, at every event, which for a
 // fleet's hundreds of components costs more than the vehicles. Nothing here reads or writes what the
 // simulation computes, so the topics are the same bytes with or without it. diagnostic_period 0 turns
@@ -69,7 +69,8 @@ private:
 };
 
 /// Calls registered functions every period on their components' callback queues, from one thread per
-/// process; entries of the same period fire together, on a grid of the period.
+/// process, while /diagnostics has a subscriber; entries of the same period fire together, on a grid of
+/// the period.
 class DiagnosticsClock
 {
 public:
@@ -98,6 +99,9 @@ private:
   std::map<int, Entry> entries_;
   int next_id_ = 0;
   bool stop_ = false;
+  /// Advertised at the first add(), before any updater: the process's first advertisement sets the
+  /// shared publication's outgoing queue, which must hold every component's report of one instant.
+  std::unique_ptr<ros::Publisher> probe_;
   std::thread thread_;
 };
 
@@ -130,7 +134,6 @@ private:
   std::string name_, hardware_id_;
   double period_;
   std::vector<std::pair<std::string, Fill>> tasks_;
-  ros::Publisher probe_;  ///< the same /diagnostics publication: who listens
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   int clock_id_ = -1;
 };
