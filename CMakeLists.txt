@@ -46,6 +46,7 @@ add_library(romeo_core
   src/core/kinematics.cpp
   src/core/motion_config.cpp
   src/core/odometry_integrator.cpp
+  src/core/twist_command.cpp
   src/core/vehicle_config.cpp
   src/core/vehicle_model.cpp
   # world and casting
@@ -70,6 +71,7 @@ add_library(romeo_core
   src/core/gnss_model.cpp
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
+  src/core/random.cpp
   src/core/sample_clock.cpp
   src/core/step_grid.cpp
   # display and teleop support
@@ -91,6 +93,7 @@ add_library(romeo_core
   src/core/sick_lms_commands.cpp
   src/core/sick_lms_device.cpp
   src/core/sick_lms_startup.cpp
+  src/core/sick_lms_status.cpp
   src/core/sonar_line.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
   src/core/backoff.cpp
@@ -105,6 +108,12 @@ add_library(romeo_core
   src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
                                               ${GeographicLib_INCLUDE_DIRS})
+# Counter-based noise (src/core/random.cpp): Random123's Philox, header-only (Debian librandom123-dev).
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
+if(NOT RANDOM123_INCLUDE_DIR)
+  message(FATAL_ERROR "Random123/philox.h not found: install the Debian package librandom123-dev")
+endif()
+target_include_directories(romeo_core PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES} ${GeographicLib_LIBRARIES} Threads::Threads)
 target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
@@ -223,6 +232,11 @@ endforeach()
 add_executable(capture_info src/tools/capture_info.cpp)
 target_link_libraries(capture_info romeo_core)
 target_compile_options(capture_info PRIVATE ${ROMEO_WARNINGS})
+# What the NMEA driver makes of a receiver's capture (`rosrun romeo nmea_fix_dump capture.log`); the
+# corpus check (test/nmea_corpus_check) compares its output with pynmea2's reading of the same logs.
+add_executable(nmea_fix_dump src/tools/nmea_fix_dump.cpp)
+target_link_libraries(nmea_fix_dump romeo_core)
+target_compile_options(nmea_fix_dump PRIVATE ${ROMEO_WARNINGS})
 add_executable(caster_benchmark src/tools/caster_benchmark.cpp)
 target_link_libraries(caster_benchmark romeo_core Threads::Threads)
 target_compile_options(caster_benchmark PRIVATE ${ROMEO_WARNINGS})
@@ -232,7 +246,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark capture_info
+install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark nmea_fix_dump capture_info
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -22,6 +22,7 @@
   <arg name="paths" default="true"/>            <!-- path/ground_truth, path/odom, path/gps for rviz (display only) -->
   <arg name="rviz" default="false"/>            <!-- open rviz on this vehicle (sim.launch is headless by default) -->
   <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
+  <arg name="overrides" default=""/>            <!-- {<nodelet>: {<parameter>: value}} YAML over config/*.yaml, e.g. config/seed_timing.yaml -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
   <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics (docs/diagnostics.md); 0: none -->
 
@@ -48,6 +49,7 @@
     <arg name="sonar" value="$(arg sonar)"/>
     <arg name="scenario" value="$(arg scenario)"/>
     <arg name="paths" value="$(arg paths)"/>
+    <arg name="overrides" value="$(arg overrides)"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
   </include>

@@ -11,6 +11,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_kinematics.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_step_grid.cpp
+  test/core/test_twist_command.cpp
   test/core/test_vehicle_model.cpp)
 target_link_libraries(romeo_core_tests romeo_core gtest_main)
 target_compile_options(romeo_core_tests PRIVATE ${ROMEO_WARNINGS})
@@ -19,7 +20,8 @@ catkin_add_gtest(romeo_sensor_model_tests
   test/core/test_gauss_markov.cpp
   test/core/test_geodesy.cpp
   test/core/test_gnss_model.cpp
-  test/core/test_gyro_model.cpp)
+  test/core/test_gyro_model.cpp
+  test/core/test_random.cpp)
 target_link_libraries(romeo_sensor_model_tests romeo_core gtest_main)
 target_compile_options(romeo_sensor_model_tests PRIVATE ${ROMEO_WARNINGS})
 
@@ -29,14 +31,22 @@ catkin_add_gtest(romeo_codec_tests
   test/core/test_dsp3000.cpp
   test/core/test_nmea.cpp
   test/core/test_nmea_encode.cpp
+  test/core/test_nmea_fix.cpp
   test/core/test_nmea_gnss.cpp
   test/core/test_sick_lms.cpp
+  test/core/test_sick_lms_clients.cpp
   test/core/test_sonar_line.cpp)
 target_link_libraries(romeo_codec_tests romeo_core gtest_main)
 target_compile_options(romeo_codec_tests PRIVATE ${ROMEO_WARNINGS})
 # A real receiver's output (GPSD regression logs, BSD terms): see test/data/nmea/README.md.
 target_compile_definitions(romeo_codec_tests PRIVATE
   ROMEO_GARMIN_LOG="${PROJECT_SOURCE_DIR}/test/data/nmea/garmin17n.log")
+
+# Real receivers' logs (GPSD regression logs, test/data/nmea/README.md): nmea_fix_dump's fixes against
+# pynmea2's reading of the same bytes (python3-nmea2), epoch by epoch; JUnit result for catkin_test_results.
+catkin_run_tests_target(nmea corpus nmea-corpus.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/nmea_corpus_check --dump $<TARGET_FILE:nmea_fix_dump> --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/nmea-corpus.xml"
+  DEPENDENCIES nmea_fix_dump)
 
 # --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection, captures and replay
 # (no master) ---
@@ -87,7 +97,8 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers
-          hil_drive hil_reconnect hw_missing_port hil_diagnostics sim_diagnostics hil_replay)
+          hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro
+          hil_diagnostics sim_diagnostics hil_replay)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -105,6 +116,19 @@ add_dependencies(test_bad_fleet fleet_manager)
 target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop>")
 target_link_libraries(test_teleop util)
 add_dependencies(test_teleop teleop)
+
+# --- clients not written here on the emulated lines (hil.launch <line>_driver:=false): MRPT's own
+# SICK, DSP-3000 and GPS drivers (Debian's libmrpt-hwdrivers-dev, MRPT 2.5.8) in place of ours, and gpsd,
+# started by the test on its own port (packages gpsd, gpsd-clients) ---
+find_package(mrpt-hwdrivers REQUIRED)
+foreach(t mrpt_sick mrpt_gyro gps_gpsd gps_mrpt)
+  add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
+  target_link_libraries(test_${t} romeo_ros)
+  add_dependencies(test_${t} romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+endforeach()
+foreach(t mrpt_sick mrpt_gyro gps_mrpt)
+  target_link_libraries(test_${t} mrpt::hwdrivers)
+endforeach()
 
 # The topic contract: sim.launch and hil.launch in turn, compared (one test node starts both).
 add_rostest_gtest(test_contract test/ros/contract.test test/ros/test_contract.cpp test/ros/contract_probe.cpp)

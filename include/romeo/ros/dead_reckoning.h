@@ -15,6 +15,7 @@
 #include "romeo/ros/barrier_member.h"
 #include "romeo/ros/diagnostics.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -56,7 +57,7 @@ private:
   BarrierMember barrier_;
 
   ros::Subscriber dcx_sub_, gyro_sub_;
-  ros::Publisher odom_pub_;
+  NumberedPublisher odom_pub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   std::uint64_t ignored_ = 0;  ///< dcx samples not integrated (non-finite, repeated stamp)
   std::uint64_t resets_ = 0;   ///< stamps that went back
