@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -732,7 +733,9 @@ public:
       {
         if (f.kind != sick_lms::Frame::Kind::Telegram)
           continue;
-        const SickLmsDevice::Answer a = device_.handle(f.telegram);
+        // The device's clock only times a reset, which these start-ups do not ask for.
+        const double now_s = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        const SickLmsDevice::Answer a = device_.handle(f.telegram, now_s);
         port_->send(std::string(a.bytes.begin(), a.bytes.end()), a.baud_after);
       }
     });
