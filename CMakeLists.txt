@@ -34,81 +34,90 @@ set(ROMEO_WARNINGS -Wall -Wextra)
 
 # --- romeo_core: the ROS-free model, noise, casting and protocol code (std, Eigen, OctoMap) ---
 add_library(romeo_core
-  # vehicle model (the seed)
-  src/core/ackermann.cpp
-  src/core/command_guard.cpp
-  src/core/command_script.cpp
-  src/core/config_check.cpp
-  src/core/dcx_sensor.cpp
-  src/core/fleet_config.cpp
-  src/core/fleet_registry.cpp
-  src/core/ham_args.cpp
-  src/core/kinematics.cpp
-  src/core/motion_config.cpp
-  src/core/odometry_integrator.cpp
-  src/core/twist_command.cpp
-  src/core/vehicle_config.cpp
-  src/core/vehicle_model.cpp
-  # world and casting
-  src/core/cast_scene.cpp
-  src/core/castray_reference.cpp
-  src/core/laser_scanner.cpp
-  src/core/occupancy_map.cpp
-  src/core/octree_builder.cpp
-  src/core/ray_caster.cpp
-  src/core/ray_caster_build.cpp
-  src/core/ray_caster_march.cpp
-  src/core/scene.cpp
-  src/core/sonar_ring.cpp
-  src/core/step_barrier.cpp
-  src/core/world.cpp
-  src/core/world_cache.cpp
-  src/core/world_voxels.cpp
-  # sensor error models
-  src/core/allan.cpp
-  src/core/gauss_markov.cpp
-  src/core/geodesy.cpp
-  src/core/gnss_model.cpp
-  src/core/gnss_profile.cpp
-  src/core/gyro_model.cpp
-  src/core/random.cpp
-  src/core/sample_clock.cpp
-  src/core/step_grid.cpp
+  # shared: configuration checks, throttled logging, counter-based random numbers
+  src/core/common/config_check.cpp
+  src/core/common/random.cpp
+  # vehicle model: kinematics, first-order lags, limits, command guard (the original HAM)
+  src/core/vehicle/command_guard.cpp
+  src/core/vehicle/command_script.cpp
+  src/core/vehicle/dcx_measurement.cpp
+  src/core/vehicle/ham_args.cpp
+  src/core/vehicle/kinematics.cpp
+  src/core/vehicle/motion_config.cpp
+  src/core/vehicle/twist_command.cpp
+  src/core/vehicle/vehicle_config.cpp
+  src/core/vehicle/vehicle_model.cpp
+  src/core/vehicle/wheel_geometry.cpp
+  # odometry from dcx and gyro
+  src/core/odometry/odometry_integrator.cpp
+  # world and casting: OctoMap world, grid caster, scene, geodesy
+  src/core/world/cast_scene.cpp
+  src/core/world/castray_reference.cpp
+  src/core/world/geodesy.cpp
+  src/core/world/occupancy_map.cpp
+  src/core/world/octree_builder.cpp
+  src/core/world/ray_caster.cpp
+  src/core/world/ray_caster_build.cpp
+  src/core/world/ray_caster_march.cpp
+  src/core/world/scene.cpp
+  src/core/world/world.cpp
+  src/core/world/world_cache.cpp
+  src/core/world/world_voxels.cpp
+  # sensor geometry: laser scanner, sonar ring
+  src/core/sensors/laser_scanner.cpp
+  src/core/sensors/sonar_ring.cpp
+  # sensor error models: Gauss-Markov, GPS, gyro, Allan deviation
+  src/core/noise/allan.cpp
+  src/core/noise/gauss_markov.cpp
+  src/core/noise/gps_model.cpp
+  src/core/noise/gps_profile.cpp
+  src/core/noise/gyro_model.cpp
+  # fleet: configuration, registry of vehicles, consumer tally
+  src/core/fleet/fleet_config.cpp
+  src/core/fleet/fleet_registry.cpp
+  # time: lockstep barrier, step grid, sample and device clocks
+  src/core/time/device_clock.cpp
+  src/core/time/sample_clock.cpp
+  src/core/time/step_barrier.cpp
+  src/core/time/step_grid.cpp
+  # serial lines: ports, pseudo-terminals, pacing, reconnection, capture and replay (POSIX)
+  src/core/serial/backoff.cpp
+  src/core/serial/emulated_port.cpp
+  src/core/serial/line_capture.cpp
+  src/core/serial/paced_writer.cpp
+  src/core/serial/pseudo_terminal.cpp
+  src/core/serial/replay_line.cpp
+  src/core/serial/serial_line.cpp
+  src/core/serial/serial_port.cpp
+  src/core/serial/serial_session.cpp
+  # device protocols: NMEA 0183 GPS
+  src/core/devices/nmea/nmea_encode.cpp
+  src/core/devices/nmea/nmea_fields.cpp
+  src/core/devices/nmea/nmea_fix.cpp
+  src/core/devices/nmea/nmea_gps.cpp
+  src/core/devices/nmea/nmea_parse.cpp
+  src/core/devices/nmea/nmea_splitter.cpp
+  # device protocols: SICK LMS 2xx
+  src/core/devices/sick_lms/sick_lms.cpp
+  src/core/devices/sick_lms/sick_lms_commands.cpp
+  src/core/devices/sick_lms/sick_lms_device.cpp
+  src/core/devices/sick_lms/sick_lms_startup.cpp
+  src/core/devices/sick_lms/sick_lms_status.cpp
+  # device protocols: KVH DSP-3000 gyro
+  src/core/devices/dsp3000/dsp3000.cpp
+  src/core/devices/dsp3000/dsp3000_device.cpp
+  # device protocols: sonar ring line
+  src/core/devices/sonar_line/sonar_line.cpp
+  # device protocols: DCX motor controller
+  src/core/devices/dcx/dcx_controller.cpp
+  src/core/devices/dcx/dcx_link.cpp
+  src/core/devices/dcx/dcx_protocol.cpp
   # display and teleop support
-  src/core/path_buffer.cpp
-  src/core/teleop_keys.cpp
-  # device protocols
-  src/core/dcx_controller.cpp
-  src/core/dcx_link.cpp
-  src/core/dcx_protocol.cpp
-  src/core/dsp3000.cpp
-  src/core/dsp3000_device.cpp
-  src/core/nmea_encode.cpp
-  src/core/nmea_fields.cpp
-  src/core/nmea_fix.cpp
-  src/core/nmea_gnss.cpp
-  src/core/nmea_parse.cpp
-  src/core/nmea_splitter.cpp
-  src/core/sick_lms.cpp
-  src/core/sick_lms_commands.cpp
-  src/core/sick_lms_device.cpp
-  src/core/sick_lms_startup.cpp
-  src/core/sick_lms_status.cpp
-  src/core/sonar_line.cpp
-  # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
-  src/core/backoff.cpp
-  src/core/device_clock.cpp
-  src/core/emulated_port.cpp
-  src/core/line_capture.cpp
-  src/core/paced_writer.cpp
-  src/core/pseudo_terminal.cpp
-  src/core/replay_line.cpp
-  src/core/serial_line.cpp
-  src/core/serial_port.cpp
-  src/core/serial_session.cpp)
+  src/core/display/path_buffer.cpp
+  src/core/display/teleop_keys.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
                                               ${GeographicLib_INCLUDE_DIRS})
-# Counter-based noise (src/core/random.cpp): Random123's Philox, header-only (Debian librandom123-dev).
+# Counter-based noise (src/core/common/random.cpp): Random123's Philox, header-only (Debian librandom123-dev).
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
 if(NOT RANDOM123_INCLUDE_DIR)
   message(FATAL_ERROR "Random123/philox.h not found: install the Debian package librandom123-dev")
@@ -119,50 +128,56 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
 # --- romeo_ros: node handles, parameters, publishers, tf ---
 add_library(romeo_ros
-  src/ros/command_input.cpp
-  src/ros/command_player.cpp
-  src/ros/dcx_driver.cpp
-  src/ros/dcx_emulator.cpp
-  src/ros/dcx_publisher.cpp
-  src/ros/dead_reckoning.cpp
-  src/ros/diagnostics.cpp
-  src/ros/dsp3000_driver.cpp
-  src/ros/dsp3000_emulator.cpp
-  src/ros/emulated_line.cpp
-  src/ros/fleet_spawner.cpp
-  src/ros/gps_publisher.cpp
-  src/ros/gps_simulator.cpp
-  src/ros/gps_truth_model.cpp
-  src/ros/ground_truth_tf.cpp
-  src/ros/gyro_publisher.cpp
-  src/ros/gyro_simulator.cpp
-  src/ros/gyro_truth_model.cpp
-  src/ros/joint_states_publisher.cpp
-  src/ros/joint_tf.cpp
-  src/ros/laser_publisher.cpp
-  src/ros/laser_simulator.cpp
-  src/ros/laser_truth_model.cpp
-  src/ros/motion_simulator.cpp
-  src/ros/nmea_gps_driver.cpp
-  src/ros/nmea_gps_emulator.cpp
-  src/ros/params.cpp
-  src/ros/path_recorder.cpp
-  src/ros/sensor_seed.cpp
-  src/ros/serial_params.cpp
-  src/ros/sick_lms_driver.cpp
-  src/ros/sick_lms_emulator.cpp
-  src/ros/sim_clock.cpp
-  src/ros/sonar_driver.cpp
-  src/ros/sonar_emulator.cpp
-  src/ros/sonar_publisher.cpp
-  src/ros/sonar_simulator.cpp
-  src/ros/sonar_truth_model.cpp
-  src/ros/teleop.cpp
-  src/ros/truth_feed.cpp
-  src/ros/truth_state.cpp
-  src/ros/urdf_mount.cpp
-  src/ros/world_markers.cpp
-  src/ros/world_params.cpp)
+  # shared by simulation and hardware: parameters, publishers, command input, odometry, diagnostics
+  src/ros/common/command_input.cpp
+  src/ros/common/dcx_publisher.cpp
+  src/ros/common/diagnostics.cpp
+  src/ros/common/gps_publisher.cpp
+  src/ros/common/gyro_publisher.cpp
+  src/ros/common/joint_states_publisher.cpp
+  src/ros/common/joint_tf.cpp
+  src/ros/common/laser_publisher.cpp
+  src/ros/common/model_params.cpp
+  src/ros/common/odometry_publisher.cpp
+  src/ros/common/params.cpp
+  src/ros/common/sensor_seed.cpp
+  src/ros/common/serial_params.cpp
+  src/ros/common/sonar_publisher.cpp
+  src/ros/common/urdf_mount.cpp
+  # simulation: motion, sensor simulators and samplers, clock, fleets
+  src/ros/sim/command_player.cpp
+  src/ros/sim/fleet_spawner.cpp
+  src/ros/sim/gps_sampler.cpp
+  src/ros/sim/gps_simulator.cpp
+  src/ros/sim/ground_truth_tf.cpp
+  src/ros/sim/gyro_sampler.cpp
+  src/ros/sim/gyro_simulator.cpp
+  src/ros/sim/laser_sampler.cpp
+  src/ros/sim/laser_simulator.cpp
+  src/ros/sim/motion_simulator.cpp
+  src/ros/sim/sim_clock.cpp
+  src/ros/sim/sonar_sampler.cpp
+  src/ros/sim/sonar_simulator.cpp
+  src/ros/sim/truth_feed.cpp
+  src/ros/sim/truth_state.cpp
+  src/ros/sim/world_params.cpp
+  # hardware drivers (serial ports)
+  src/ros/hw/dcx_driver.cpp
+  src/ros/hw/dsp3000_driver.cpp
+  src/ros/hw/nmea_gps_driver.cpp
+  src/ros/hw/sick_lms_driver.cpp
+  src/ros/hw/sonar_driver.cpp
+  # device emulators (pseudo-terminals, hil.launch)
+  src/ros/emu/dcx_emulator.cpp
+  src/ros/emu/dsp3000_emulator.cpp
+  src/ros/emu/emulated_line.cpp
+  src/ros/emu/nmea_gps_emulator.cpp
+  src/ros/emu/sick_lms_emulator.cpp
+  src/ros/emu/sonar_emulator.cpp
+  # display: paths, world markers, teleop
+  src/ros/display/path_recorder.cpp
+  src/ros/display/teleop.cpp
+  src/ros/display/world_markers.cpp)
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
 target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})
@@ -171,30 +186,32 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 # --- nodelets: a few lines each on top of romeo_ros ---
 add_library(romeo_nodelets
   # simulation
-  src/nodelets/command_player_nodelet.cpp
-  src/nodelets/gps_simulator_nodelet.cpp
-  src/nodelets/ground_truth_tf_nodelet.cpp
-  src/nodelets/gyro_simulator_nodelet.cpp
-  src/nodelets/joint_tf_nodelet.cpp
-  src/nodelets/laser_simulator_nodelet.cpp
-  src/nodelets/motion_simulator_nodelet.cpp
-  src/nodelets/sim_clock_nodelet.cpp
-  src/nodelets/odometry_nodelet.cpp
-  src/nodelets/path_recorder_nodelet.cpp
-  src/nodelets/sonar_simulator_nodelet.cpp
-  src/nodelets/world_markers_nodelet.cpp
-  # hardware drivers (serial ports)
-  src/nodelets/dcx_driver_nodelet.cpp
-  src/nodelets/dsp3000_driver_nodelet.cpp
-  src/nodelets/nmea_gps_driver_nodelet.cpp
-  src/nodelets/sick_lms_driver_nodelet.cpp
-  src/nodelets/sonar_driver_nodelet.cpp
-  # device emulators (pseudo-terminals), for hil.launch
-  src/nodelets/dcx_emulator_nodelet.cpp
-  src/nodelets/dsp3000_emulator_nodelet.cpp
-  src/nodelets/nmea_gps_emulator_nodelet.cpp
-  src/nodelets/sick_lms_emulator_nodelet.cpp
-  src/nodelets/sonar_emulator_nodelet.cpp)
+  src/nodelets/sim/command_player_nodelet.cpp
+  src/nodelets/sim/gps_simulator_nodelet.cpp
+  src/nodelets/sim/ground_truth_tf_nodelet.cpp
+  src/nodelets/sim/gyro_simulator_nodelet.cpp
+  src/nodelets/sim/laser_simulator_nodelet.cpp
+  src/nodelets/sim/motion_simulator_nodelet.cpp
+  src/nodelets/sim/sim_clock_nodelet.cpp
+  src/nodelets/sim/sonar_simulator_nodelet.cpp
+  # shared by simulation and hardware
+  src/nodelets/common/joint_tf_nodelet.cpp
+  src/nodelets/common/odometry_nodelet.cpp
+  # hardware drivers
+  src/nodelets/hw/dcx_driver_nodelet.cpp
+  src/nodelets/hw/dsp3000_driver_nodelet.cpp
+  src/nodelets/hw/nmea_gps_driver_nodelet.cpp
+  src/nodelets/hw/sick_lms_driver_nodelet.cpp
+  src/nodelets/hw/sonar_driver_nodelet.cpp
+  # device emulators
+  src/nodelets/emu/dcx_emulator_nodelet.cpp
+  src/nodelets/emu/dsp3000_emulator_nodelet.cpp
+  src/nodelets/emu/nmea_gps_emulator_nodelet.cpp
+  src/nodelets/emu/sick_lms_emulator_nodelet.cpp
+  src/nodelets/emu/sonar_emulator_nodelet.cpp
+  # display
+  src/nodelets/display/path_recorder_nodelet.cpp
+  src/nodelets/display/world_markers_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
 target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
 

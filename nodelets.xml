@@ -1,7 +1,7 @@
 <class_libraries>
   <library path="lib/libromeo_nodelets">
     <class name="romeo/MotionSimulator" type="romeo::MotionSimulatorNodelet" base_class_type="nodelet::Nodelet">
-      <description>The seed's vehicle model stepped every control_period: cmd in; dcx, ground_truth, joint_states out.</description>
+      <description>The original HAM's vehicle model stepped every control_period: cmd in; dcx, ground_truth, joint_states out.</description>
     </class>
     <class name="romeo/Odometry" type="romeo::OdometryNodelet" base_class_type="nodelet::Nodelet">
       <description>Dead reckoning from dcx (and gyro): odom and the odom -> base_link transform.</description>
@@ -31,7 +31,7 @@
       <description>Display support: the true pose, the odometry and the GPS fixes as bounded nav_msgs/Path tracks.</description>
     </class>
     <class name="romeo/GpsSimulator" type="romeo::GpsSimulatorNodelet" base_class_type="nodelet::Nodelet">
-      <description>Simulated GNSS receiver driven by ground_truth: gps/fix (NavSatFix) and gps/vel.</description>
+      <description>Simulated GPS receiver driven by ground_truth: gps/fix (NavSatFix) and gps/vel.</description>
     </class>
     <class name="romeo/GyroSimulator" type="romeo::GyroSimulatorNodelet" base_class_type="nodelet::Nodelet">
       <description>Simulated fibre-optic yaw gyro (DSP-3000 class) driven by ground_truth: gyro (Imu).</description>
@@ -40,7 +40,7 @@
       <description>Hardware: the DCX motion controller over its serial line protocol: cmd in (guarded); dcx, joint_states out.</description>
     </class>
     <class name="romeo/NmeaGpsDriver" type="romeo::NmeaGpsDriverNodelet" base_class_type="nodelet::Nodelet">
-      <description>Hardware: an NMEA 0183 GNSS receiver on a serial port: gps/fix, gps/vel.</description>
+      <description>Hardware: an NMEA 0183 GPS receiver on a serial port: gps/fix, gps/vel.</description>
     </class>
     <class name="romeo/Dsp3000GyroDriver" type="romeo::Dsp3000GyroDriverNodelet" base_class_type="nodelet::Nodelet">
       <description>Hardware: a KVH DSP-3000 fibre-optic gyro on a serial port: gyro (Imu).</description>
@@ -55,7 +55,7 @@
       <description>Emulator: the DCX controller on a pseudo-terminal; set-points to hil/cmd, hil/dcx to feedback lines.</description>
     </class>
     <class name="romeo/NmeaGpsEmulator" type="romeo::NmeaGpsEmulatorNodelet" base_class_type="nodelet::Nodelet">
-      <description>Emulator: a GNSS receiver on a pseudo-terminal, NMEA from the GNSS model on ground_truth.</description>
+      <description>Emulator: a GPS receiver on a pseudo-terminal, NMEA from the GPS model on ground_truth.</description>
     </class>
     <class name="romeo/Dsp3000Emulator" type="romeo::Dsp3000EmulatorNodelet" base_class_type="nodelet::Nodelet">
       <description>Emulator: a DSP-3000 gyro on a pseudo-terminal (R/A/P/Z), from the gyro model on ground_truth.</description>

@@ -4,7 +4,7 @@
   <version>0.1.0</version>
   <description>
     Simulator of the Hardware Abstraction Module (HAM) of ROMEO-4R, an Ackermann-steered electric
-    vehicle: the seed's kinematic and dynamic model, motor-controller, GPS and gyro data, and laser
+    vehicle: the original HAM's kinematic and dynamic model, motor-controller, GPS and gyro data, and laser
     and sonar casters against a 3-D OctoMap world, as nodelets with the same topics as the hardware.
   </description>
   <maintainer email="romeo@example.org">romeo developers</maintainer>

@@ -1,7 +1,7 @@
 # A fleet for `roslaunch romeo fleet.launch fleet:=<this file>`: every vehicle in one nodelet manager,
 # each in namespace romeo<id> with frames romeo<id>/...
 # id: robot id (0..9999, unique); x, y: start position (m, world frame `map`); orientation: start heading
-# in the seed's convention (degrees from +Y, counter-clockwise; REP-103 yaw = orientation + 90).
+# in the original HAM's convention (degrees from +Y, counter-clockwise; REP-103 yaw = orientation + 90).
 # Optional per vehicle:
 #   overrides: {<nodelet>: {<parameter>: value}}  nodelets: motion, odometry, laser, sonar, gps_simulator,
 #              gyro_simulator, ground_truth_tf (parameters as in config/*.yaml)

@@ -15,7 +15,7 @@ max_steering_rate: 0.35        # rad/s of the steering-angle reference
 step_period: 0.01              # s, physics step: the heartbeat; ground_truth is published every step
 control_period: 0.05           # T_CONTROL (s): dcx and joint_states period, a multiple of step_period
 cmd_timeout: 0.5               # s without a valid cmd or cmd_vel -> speed reference 0, steering held (ours);
-                               # 0: no watchdog, the last reference stands (the seed's HAM)
+                               # 0: no watchdog, the last reference stands (the original HAM)
 cmd_vel_angular: yaw_rate      # cmd_vel's angular.z: yaw_rate (rad/s, curvature = angular.z / linear.x) or
                                # steering_angle (rad, teb_local_planner's cmd_angle_instead_rotvel)
 dcx_speed_noise: 0.01          # m/s, sigma of the measured speed (assumption)

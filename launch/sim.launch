@@ -1,5 +1,5 @@
 <!-- Simulated ROMEO-4R: `roslaunch romeo sim.launch robot_id:=3 x:=10 y:=-5 orientation_deg:=90`
-     is the seed's `ROMEO_HAM_SIMULATOR 3 10 -5 90` (also `rosrun romeo ham_simulator 3 10 -5 90`).
+     is the original HAM's `ROMEO_HAM_SIMULATOR 3 10 -5 90` (also `rosrun romeo ham_simulator 3 10 -5 90`).
      One nodelet manager (romeo<id>/manager) runs the vehicle's nodelets. -->
 <launch>
   <arg name="robot_id" default="1"/>

@@ -14,8 +14,8 @@
 #include <nodelet/loader.h>
 #include <ros/ros.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/ros/fleet_spawner.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/ros/sim/fleet_spawner.h"
 
 namespace
 {

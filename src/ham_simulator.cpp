@@ -1,4 +1,4 @@
-// The seed's `ROMEO_HAM_SIMULATOR [robot id] [x] [y] [orientation in degrees]`: checks the command line
+// The original HAM's `ROMEO_HAM_SIMULATOR [robot id] [x] [y] [orientation in degrees]`: checks the command line
 // before anything starts, then becomes `roslaunch romeo sim.launch` with those values, so Ctrl+C
 // (SIGINT) reaches roslaunch, which stops every process it started.
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "romeo/core/ham_args.h"
+#include "romeo/core/vehicle/ham_args.h"
 
 namespace
 {

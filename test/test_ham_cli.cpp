@@ -1,4 +1,4 @@
-// The seed's command line: wrong or missing arguments print the usage and exit non-zero before anything
+// The original HAM's command line: wrong or missing arguments print the usage and exit non-zero before anything
 // starts (no master needed: nothing may be started at all).
 #include <gtest/gtest.h>
 

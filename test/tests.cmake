@@ -19,7 +19,7 @@ target_compile_options(romeo_core_tests PRIVATE ${ROMEO_WARNINGS})
 catkin_add_gtest(romeo_sensor_model_tests
   test/core/test_gauss_markov.cpp
   test/core/test_geodesy.cpp
-  test/core/test_gnss_model.cpp
+  test/core/test_gps_model.cpp
   test/core/test_gyro_model.cpp
   test/core/test_random.cpp)
 target_link_libraries(romeo_sensor_model_tests romeo_core gtest_main)
@@ -32,7 +32,7 @@ catkin_add_gtest(romeo_codec_tests
   test/core/test_nmea.cpp
   test/core/test_nmea_encode.cpp
   test/core/test_nmea_fix.cpp
-  test/core/test_nmea_gnss.cpp
+  test/core/test_nmea_gps.cpp
   test/core/test_sick_lms.cpp
   test/core/test_sick_lms_clients.cpp
   test/core/test_sonar_line.cpp)
@@ -47,6 +47,12 @@ target_compile_definitions(romeo_codec_tests PRIVATE
 catkin_run_tests_target(nmea corpus nmea-corpus.xml
   COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/nmea_corpus_check --dump $<TARGET_FILE:nmea_fix_dump> --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/nmea-corpus.xml"
   DEPENDENCIES nmea_fix_dump)
+
+# Rules of the tree a compiler does not check (test/lint/check_tree.py): the core includes no ROS header,
+# the ROS layer no nodelet, the drivers reach no simulator, emulator, lockstep or fleet header (directly
+# or through others), and no file cites a document outside the repository.
+catkin_run_tests_target(lint tree lint-tree.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/lint/check_tree.py --root ${PROJECT_SOURCE_DIR} --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/lint-tree.xml")
 
 # --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection, captures and replay
 # (no master) ---
@@ -87,7 +93,7 @@ target_link_libraries(romeo_map_tool_tests romeo_map_input gtest_main)
 target_compile_options(romeo_map_tool_tests PRIVATE ${ROMEO_WARNINGS})
 target_compile_definitions(romeo_map_tool_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/maps/campus.bt")
 
-# --- the seed's command line, without a master ---
+# --- the original HAM's command line, without a master ---
 catkin_add_gtest(romeo_ham_cli_test test/test_ham_cli.cpp)
 target_link_libraries(romeo_ham_cli_test gtest_main)
 target_compile_definitions(romeo_ham_cli_test PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
@@ -95,7 +101,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
-          sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
+          sensor_config sensors_noise_off gps_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers
           hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro
           hil_diagnostics sim_diagnostics hil_replay)

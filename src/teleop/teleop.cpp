@@ -1,5 +1,5 @@
 // `rosrun romeo teleop [_robot_id:=N]`: drive a romeo vehicle from the keyboard. Keys change the
-// command in steps (romeo/core/teleop_keys.h); the command is repeated on <robot ns>/cmd at a steady
+// command in steps (romeo/core/display/teleop_keys.h); the command is repeated on <robot ns>/cmd at a steady
 // rate. q or Ctrl+C (read as a byte), SIGINT, SIGTERM or SIGHUP end it and restore the terminal.
 #include <unistd.h>
 
@@ -13,8 +13,8 @@
 #include <ros/ros.h>
 
 #include "raw_terminal.h"
-#include "romeo/core/teleop_keys.h"
-#include "romeo/ros/teleop.h"
+#include "romeo/core/display/teleop_keys.h"
+#include "romeo/ros/display/teleop.h"
 
 namespace
 {

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "romeo/core/line_capture.h"
+#include "romeo/core/serial/line_capture.h"
 
 namespace
 {

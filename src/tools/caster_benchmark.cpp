@@ -18,10 +18,10 @@
 
 #include <octomap/OcTree.h>
 
-#include "romeo/core/castray_reference.h"
-#include "romeo/core/random.h"
-#include "romeo/core/ray_caster.h"
-#include "romeo/core/world.h"
+#include "romeo/core/world/castray_reference.h"
+#include "romeo/core/common/random.h"
+#include "romeo/core/world/ray_caster.h"
+#include "romeo/core/world/world.h"
 
 #ifndef ROMEO_DEFAULT_WORLD
 #define ROMEO_DEFAULT_WORLD "maps/campus.bt"
@@ -133,7 +133,7 @@ void run(const Workload& w, const octomap::OcTree& tree, const romeo::RayCaster&
     t_our_all = std::min(t_our_all, parallel(n, cores, ranges));
   }
 
-  // Agreement, untimed: castRay's voxel and its entry range (romeo/core/castray_reference.h).
+  // Agreement, untimed: castRay's voxel and its entry range (romeo/core/world/castray_reference.h).
   for (std::size_t i = 0; i < n; ++i)
   {
     const romeo::ReferenceHit h = romeo::castRayReference(tree, w.rays[i], w.max_range);

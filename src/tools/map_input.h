@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "romeo/core/occupancy_map.h"
-#include "romeo/core/scene.h"
+#include "romeo/core/world/occupancy_map.h"
+#include "romeo/core/world/scene.h"
 
 namespace octomap
 {

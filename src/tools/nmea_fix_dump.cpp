@@ -16,8 +16,8 @@
 #include <optional>
 #include <string>
 
-#include "romeo/core/nmea.h"
-#include "romeo/core/nmea_fix.h"
+#include "romeo/core/devices/nmea/nmea.h"
+#include "romeo/core/devices/nmea/nmea_fix.h"
 
 namespace
 {

@@ -7,8 +7,8 @@
 #include <octomap/OcTree.h>
 
 #include "map_input.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/occupancy_map.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/occupancy_map.h"
 
 namespace
 {

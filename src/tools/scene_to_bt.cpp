@@ -5,8 +5,8 @@
 #include <octomap/OcTree.h>
 
 #include "map_input.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/scene.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/scene.h"
 
 int main(int argc, char** argv)
 {

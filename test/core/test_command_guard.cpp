@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/command_guard.h"
+#include "romeo/core/vehicle/command_guard.h"
 
 namespace romeo
 {
@@ -63,19 +63,19 @@ TEST_F(CommandGuardTest, NanBeforeAnyCommandLeavesTheVehicleStill)
 
 TEST_F(CommandGuardTest, ZeroTimeoutKeepsTheLastReferenceAsTheSeedDoes)
 {
-  CommandGuard seed_like(vehicle_, 0.0);
-  EXPECT_TRUE(seed_like.timedOut(0.0));  // nothing received yet: standing still
-  EXPECT_EQ(seed_like.reference(0.0).speed, 0.0);
-  seed_like.submit(1.0, 2.0, 0.1);
+  CommandGuard ham_like(vehicle_, 0.0);
+  EXPECT_TRUE(ham_like.timedOut(0.0));  // nothing received yet: standing still
+  EXPECT_EQ(ham_like.reference(0.0).speed, 0.0);
+  ham_like.submit(1.0, 2.0, 0.1);
   for (const double t : { 1.0, 1.5001, 60.0, 1e6 })
   {
-    EXPECT_FALSE(seed_like.timedOut(t)) << t;
-    EXPECT_DOUBLE_EQ(seed_like.reference(t).speed, 2.0) << t;
-    EXPECT_DOUBLE_EQ(seed_like.reference(t).curvature, 0.1) << t;
+    EXPECT_FALSE(ham_like.timedOut(t)) << t;
+    EXPECT_DOUBLE_EQ(ham_like.reference(t).speed, 2.0) << t;
+    EXPECT_DOUBLE_EQ(ham_like.reference(t).curvature, 0.1) << t;
   }
   // Garbage is still rejected, and the last valid reference stands.
-  EXPECT_EQ(seed_like.submit(2.0, std::nan(""), 0.0).verdict, CommandVerdict::RejectedNonFinite);
-  EXPECT_DOUBLE_EQ(seed_like.reference(100.0).speed, 2.0);
+  EXPECT_EQ(ham_like.submit(2.0, std::nan(""), 0.0).verdict, CommandVerdict::RejectedNonFinite);
+  EXPECT_DOUBLE_EQ(ham_like.reference(100.0).speed, 2.0);
   // The default guard with the same history has stopped long ago.
   guard_.submit(1.0, 2.0, 0.1);
   EXPECT_EQ(guard_.reference(60.0).speed, 0.0);

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/motion_config.h"
-#include "romeo/core/odometry_integrator.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/vehicle/motion_config.h"
+#include "romeo/core/odometry/odometry_integrator.h"
 
 namespace romeo
 {
@@ -84,9 +84,9 @@ TEST(Config, MotionNonsenseIsRejectedByName)
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.0; }), "step_period");
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.03; }), "step_period");  // 0.05 / 0.03 is no integer
   EXPECT_EQ(rejected<C>({}, [](C& c) { c.step_period = 0.1; }), "step_period");   // longer than control_period
-  C seed_like;  // no watchdog: the seed's HAM keeps the last reference
-  seed_like.cmd_timeout = 0.0;
-  EXPECT_NO_THROW(seed_like.validate());
+  C ham_like;  // no watchdog: the original HAM keeps the last reference
+  ham_like.cmd_timeout = 0.0;
+  EXPECT_NO_THROW(ham_like.validate());
   C ok;
   ok.step_period = 0.05;
   EXPECT_NO_THROW(ok.validate());

@@ -8,9 +8,9 @@
 #include <random>
 #include <string>
 
-#include "romeo/core/dcx_link.h"
-#include "romeo/core/dcx_protocol.h"
-#include "romeo/core/nmea.h"
+#include "romeo/core/devices/dcx/dcx_link.h"
+#include "romeo/core/devices/dcx/dcx_protocol.h"
+#include "romeo/core/devices/nmea/nmea.h"
 
 namespace romeo
 {

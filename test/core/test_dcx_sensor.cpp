@@ -2,15 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/dcx_sensor.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/vehicle/dcx_measurement.h"
 
 namespace romeo
 {
 namespace
 {
 
-class DcxSensorTest : public ::testing::Test
+class DcxMeasurementModelTest : public ::testing::Test
 {
 protected:
   VehicleConfig vehicle_;
@@ -22,10 +22,10 @@ protected:
   }();
 };
 
-TEST_F(DcxSensorTest, NoiselessSpeedIsTheMeanOverThePeriodUpToOneCount)
+TEST_F(DcxMeasurementModelTest, NoiselessSpeedIsTheMeanOverThePeriodUpToOneCount)
 {
-  DcxSensor sensor(quiet_, vehicle_, 1);
-  VehicleModel model(vehicle_, SeedPose{});
+  DcxMeasurementModel sensor(quiet_, vehicle_, 1);
+  VehicleModel model(vehicle_, HamPose{});
   const double dt = 0.05, quantum = 1.0 / quiet_.traction_ticks_per_meter / dt;
   for (int k = 0; k < 100; ++k)
   {
@@ -40,12 +40,12 @@ TEST_F(DcxSensorTest, NoiselessSpeedIsTheMeanOverThePeriodUpToOneCount)
   }
 }
 
-TEST_F(DcxSensorTest, SameSeedSameNoiseDifferentSeedDifferentNoise)
+TEST_F(DcxMeasurementModelTest, SameSeedSameNoiseDifferentSeedDifferentNoise)
 {
   DcxConfig noisy;
   VehicleState s;
   s.speed = 1.0;
-  DcxSensor a(noisy, vehicle_, 7), b(noisy, vehicle_, 7), c(noisy, vehicle_, 8);
+  DcxMeasurementModel a(noisy, vehicle_, 7), b(noisy, vehicle_, 7), c(noisy, vehicle_, 8);
   bool differs = false;
   for (int k = 0; k < 50; ++k)
   {
@@ -58,11 +58,11 @@ TEST_F(DcxSensorTest, SameSeedSameNoiseDifferentSeedDifferentNoise)
   EXPECT_TRUE(differs);
 }
 
-TEST_F(DcxSensorTest, NoiseHasTheConfiguredSigma)
+TEST_F(DcxMeasurementModelTest, NoiseHasTheConfiguredSigma)
 {
   DcxConfig noisy;
   noisy.speed_noise = 0.05;
-  DcxSensor sensor(noisy, vehicle_, 3);
+  DcxMeasurementModel sensor(noisy, vehicle_, 3);
   VehicleState s;
   double sum = 0.0, sum2 = 0.0;
   const int n = 20000;
@@ -78,7 +78,7 @@ TEST_F(DcxSensorTest, NoiseHasTheConfiguredSigma)
   EXPECT_NEAR(sigma, 0.05, 0.05 * 0.03);
 }
 
-TEST_F(DcxSensorTest, ARearWheelEncoderReadsTheWheelsSpeedOnACurve)
+TEST_F(DcxMeasurementModelTest, ARearWheelEncoderReadsTheWheelsSpeedOnACurve)
 {
   // Steady on a 5 m circle at 2 m/s (and at -1 m/s, the reverse limit): the inner (left) rear wheel runs
   // at v (1 - gamma W/2), the outer at v (1 + gamma W/2); straight ahead all three read v.
@@ -95,8 +95,8 @@ TEST_F(DcxSensorTest, ARearWheelEncoderReadsTheWheelsSpeedOnACurve)
     {
       DcxConfig config = quiet_;
       config.speed_at = c.at;
-      DcxSensor sensor(config, vehicle_, 1);
-      VehicleModel model(vehicle_, SeedPose{});
+      DcxMeasurementModel sensor(config, vehicle_, 1);
+      VehicleModel model(vehicle_, HamPose{});
       VehicleState s;
       s.speed = v;
       s.curvature = gamma;
@@ -114,15 +114,15 @@ TEST_F(DcxSensorTest, ARearWheelEncoderReadsTheWheelsSpeedOnACurve)
     }
 }
 
-TEST_F(DcxSensorTest, ARearWheelsTravelIsItsOwnPathLengthThroughTransients)
+TEST_F(DcxMeasurementModelTest, ARearWheelsTravelIsItsOwnPathLengthThroughTransients)
 {
   // From rest, both lags moving: the encoder's travel against an independent integral of the wheel's
   // speed v(t) (1 - gamma(t) W/2), trapezoids on 1 ms steps of the model.
   DcxConfig config = quiet_;
   config.speed_at = DcxSpeedPoint::RearLeft;
   config.traction_ticks_per_meter = 1e6;
-  DcxSensor sensor(config, vehicle_, 1);
-  VehicleModel model(vehicle_, SeedPose{});
+  DcxMeasurementModel sensor(config, vehicle_, 1);
+  VehicleModel model(vehicle_, HamPose{});
   const double dt = 1e-3, half = 0.5 * vehicle_.track;
   double integral = 0.0, before = 0.0;
   for (int k = 0; k < 4000; ++k)

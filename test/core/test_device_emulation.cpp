@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/dcx_controller.h"
-#include "romeo/core/dsp3000_device.h"
-#include "romeo/core/sick_lms_device.h"
-#include "romeo/core/sick_lms_startup.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/devices/dcx/dcx_controller.h"
+#include "romeo/core/devices/dsp3000/dsp3000_device.h"
+#include "romeo/core/devices/sick_lms/sick_lms_device.h"
+#include "romeo/core/devices/sick_lms/sick_lms_startup.h"
 
 using namespace romeo;
 using namespace romeo::sick_lms;

@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "romeo/core/dsp3000.h"
+#include "romeo/core/devices/dsp3000/dsp3000.h"
 
 namespace romeo
 {

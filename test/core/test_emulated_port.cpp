@@ -12,9 +12,9 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/emulated_port.h"
-#include "romeo/core/serial_port.h"
-#include "romeo/core/serial_session.h"
+#include "romeo/core/serial/emulated_port.h"
+#include "romeo/core/serial/serial_port.h"
+#include "romeo/core/serial/serial_session.h"
 #include "wait_helpers.h"
 
 using namespace romeo;

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/command_script.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/fleet_config.h"
-#include "romeo/core/fleet_registry.h"
-#include "romeo/core/step_barrier.h"
+#include "romeo/core/vehicle/command_script.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/fleet/fleet_config.h"
+#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/time/step_barrier.h"
 
 namespace romeo
 {

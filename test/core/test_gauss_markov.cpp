@@ -3,10 +3,10 @@
 // standard error √(τ / 2L) ≈ 0.7 % and the lag-τ autocorrelation a standard error
 // √((1 − 3e⁻²)·τ / L) ≈ 0.008 (Bartlett's formula for an AR(1)), so the 5 % and 0.05 tolerances
 // are more than 6σ away: the test does not flake, yet a rate-dependent discretisation fails it.
-#include "romeo/core/allan.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/gauss_markov.h"
-#include "romeo/core/random.h"
+#include "romeo/core/noise/allan.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/noise/gauss_markov.h"
+#include "romeo/core/common/random.h"
 
 #include <gtest/gtest.h>
 

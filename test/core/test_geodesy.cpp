@@ -1,7 +1,7 @@
 // ENU <-> WGS-84 around the datum: round trips, and offsets checked against independent geodesy
 // (GeographicLib::Geodesic on the ellipsoid and the textbook radii of curvature).
-#include "romeo/core/config_check.h"
-#include "romeo/core/geodesy.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/geodesy.h"
 
 #include <GeographicLib/Constants.hpp>
 #include <GeographicLib/Geodesic.hpp>

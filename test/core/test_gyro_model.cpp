@@ -1,8 +1,8 @@
 // Gyro model: Allan figures against the configured ARW and bias instability, exact deterministic
 // terms (scale factor, saturation, Earth rate, turn-on bias), timing from stamps, seeds, validate().
-#include "romeo/core/allan.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/gyro_model.h"
+#include "romeo/core/noise/allan.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/noise/gyro_model.h"
 
 #include <gtest/gtest.h>
 

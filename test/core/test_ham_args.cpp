@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/ham_args.h"
+#include "romeo/core/vehicle/ham_args.h"
 
 namespace romeo
 {

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/ackermann.h"
-#include "romeo/core/kinematics.h"
+#include "romeo/core/vehicle/wheel_geometry.h"
+#include "romeo/core/vehicle/kinematics.h"
 
 namespace romeo
 {
@@ -12,11 +12,11 @@ namespace
 
 TEST(Kinematics, Rep103YawIsSeedThetaPlusNinetyDegrees)
 {
-  EXPECT_NEAR(rep103YawFromSeed(0.0), M_PI_2, 1e-15);  // seed's +Y heading is north = yaw 90 deg
-  EXPECT_NEAR(rep103YawFromSeed(M_PI_2), M_PI, 1e-15);
-  EXPECT_NEAR(rep103YawFromSeed(-M_PI_2), 0.0, 1e-15);
+  EXPECT_NEAR(rep103YawFromHam(0.0), M_PI_2, 1e-15);  // the original HAM's +Y heading is north = yaw 90 deg
+  EXPECT_NEAR(rep103YawFromHam(M_PI_2), M_PI, 1e-15);
+  EXPECT_NEAR(rep103YawFromHam(-M_PI_2), 0.0, 1e-15);
   for (double th = -7.0; th < 7.0; th += 0.37)
-    EXPECT_NEAR(wrapAngle(seedThetaFromRep103(rep103YawFromSeed(th)) - th), 0.0, 1e-12);
+    EXPECT_NEAR(wrapAngle(hamThetaFromRep103(rep103YawFromHam(th)) - th), 0.0, 1e-12);
 }
 
 TEST(Kinematics, WrapAngleRange)
@@ -30,9 +30,9 @@ TEST(Kinematics, AdvanceArcMatchesTheCircleForLargeAndTinyAngles)
 {
   for (double dtheta : { 1.5, 0.2, 1e-3, 1e-6, 0.0, -0.7 })
   {
-    const SeedPose p0{ 2.0, 1.0, 0.3 };
+    const HamPose p0{ 2.0, 1.0, 0.3 };
     const double ds = 2.0;
-    const SeedPose p = advanceArc(p0, ds, dtheta);
+    const HamPose p = advanceArc(p0, ds, dtheta);
     if (dtheta == 0.0)
     {
       EXPECT_NEAR(p.x, p0.x - ds * std::sin(p0.theta), 1e-14);
@@ -49,15 +49,15 @@ TEST(Kinematics, AdvanceArcMatchesTheCircleForLargeAndTinyAngles)
 TEST(Ackermann, WheelsShareTheCentreOfRotation)
 {
   VehicleConfig v;
-  const SteeringAngles zero = ackermannAngles(v, 0.0);
+  const SteeringAngles zero = wheelSteeringAngles(v, 0.0);
   EXPECT_EQ(zero.left, 0.0);
   EXPECT_EQ(zero.right, 0.0);
   const double gamma = 0.25, r = 1.0 / gamma;
-  const SteeringAngles a = ackermannAngles(v, gamma);
+  const SteeringAngles a = wheelSteeringAngles(v, gamma);
   EXPECT_GT(a.left, a.right);  // inner wheel turns more
   EXPECT_NEAR(std::tan(a.left), v.wheelbase / (r - 0.5 * v.track), 1e-12);
   EXPECT_NEAR(std::tan(a.right), v.wheelbase / (r + 0.5 * v.track), 1e-12);
-  const SteeringAngles b = ackermannAngles(v, -gamma);
+  const SteeringAngles b = wheelSteeringAngles(v, -gamma);
   EXPECT_NEAR(b.left, -a.right, 1e-12);
   EXPECT_NEAR(b.right, -a.left, 1e-12);
 }

@@ -18,13 +18,13 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/emulated_port.h"
-#include "romeo/core/line_capture.h"
-#include "romeo/core/replay_line.h"
-#include "romeo/core/serial_port.h"
-#include "romeo/core/serial_session.h"
-#include "romeo/core/sick_lms_device.h"
-#include "romeo/core/sick_lms_startup.h"
+#include "romeo/core/serial/emulated_port.h"
+#include "romeo/core/serial/line_capture.h"
+#include "romeo/core/serial/replay_line.h"
+#include "romeo/core/serial/serial_port.h"
+#include "romeo/core/serial/serial_session.h"
+#include "romeo/core/devices/sick_lms/sick_lms_device.h"
+#include "romeo/core/devices/sick_lms/sick_lms_startup.h"
 #include "wait_helpers.h"
 
 using namespace romeo;

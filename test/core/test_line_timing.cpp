@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/device_clock.h"
-#include "romeo/core/line_timing.h"
+#include "romeo/core/time/device_clock.h"
+#include "romeo/core/serial/line_timing.h"
 
 using namespace romeo;
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/nmea.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/devices/nmea/nmea.h"
 
 #ifndef ROMEO_GARMIN_LOG
 #error "define ROMEO_GARMIN_LOG as the path of testdata/nmea/garmin17n.log"
@@ -134,7 +134,7 @@ TEST(NmeaParser, DecodesVtgAndGst)
   EXPECT_DOUBLE_EQ(*gst[0].sigma_altitude, 0.031);
 }
 
-TEST(NmeaParser, GnssTalkersDecodedOthersIgnoredNotErrors)
+TEST(NmeaParser, SatelliteTalkersDecodedOthersIgnoredNotErrors)
 {
   Parser p;
   const std::string body = "GGA,092750.000,5321.6802,N,00630.3372,W,1,8,1.03,61.7,M,55.2,M,,";
@@ -144,7 +144,7 @@ TEST(NmeaParser, GnssTalkersDecodedOthersIgnoredNotErrors)
     ASSERT_EQ(gga.size(), 1u) << talker;
     EXPECT_EQ(gga[0].talker, talker);
   }
-  EXPECT_TRUE(p.feed(frame("II" + body)).empty());  // integrated instrumentation: not a GNSS receiver
+  EXPECT_TRUE(p.feed(frame("II" + body)).empty());  // integrated instrumentation: not a GPS receiver
   EXPECT_TRUE(p.feed(frame("GPGSA,A,3,03,06,,,,,,,,,,,1.6,0.9,1.3") + frame("PGRME,1.7,M,2.4,M,3.0,M")).empty());
   // Vendor sentences outside the TTSSS scheme (Unicore) and a proprietary one with any address.
   EXPECT_TRUE(p.feed(frame("GYOACC,1,2,3") + frame("SNRSTAT,1") + frame("PSTMANTENNASTATUS,0")).empty());

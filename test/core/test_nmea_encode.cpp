@@ -8,10 +8,10 @@
 #include <random>
 #include <string>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/nmea.h"
-#include "romeo/core/nmea_encode.h"
-#include "romeo/core/nmea_fix.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/devices/nmea/nmea.h"
+#include "romeo/core/devices/nmea/nmea_encode.h"
+#include "romeo/core/devices/nmea/nmea_fix.h"
 
 namespace romeo
 {

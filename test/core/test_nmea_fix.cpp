@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "romeo/core/nmea.h"
-#include "romeo/core/nmea_fix.h"
+#include "romeo/core/devices/nmea/nmea.h"
+#include "romeo/core/devices/nmea/nmea_fix.h"
 
 namespace romeo
 {

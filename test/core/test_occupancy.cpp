@@ -5,8 +5,8 @@
 
 #include <octomap/OcTree.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/occupancy_map.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/occupancy_map.h"
 
 namespace romeo
 {

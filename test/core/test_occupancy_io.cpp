@@ -12,7 +12,7 @@
 #include <octomap/OcTree.h>
 
 #include "map_input.h"
-#include "romeo/core/occupancy_map.h"
+#include "romeo/core/world/occupancy_map.h"
 
 namespace romeo
 {

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/dcx_sensor.h"
-#include "romeo/core/odometry_integrator.h"
-#include "romeo/core/vehicle_model.h"
+#include "romeo/core/vehicle/dcx_measurement.h"
+#include "romeo/core/odometry/odometry_integrator.h"
+#include "romeo/core/vehicle/vehicle_model.h"
 
 namespace romeo
 {
@@ -19,12 +19,12 @@ struct Planar
 };
 
 // The truth expressed in the odom frame, which is the vehicle's pose at the first sample.
-Planar inStartFrame(const SeedPose& start, const SeedPose& p)
+Planar inStartFrame(const HamPose& start, const HamPose& p)
 {
-  const double yaw0 = rep103YawFromSeed(start.theta);
+  const double yaw0 = rep103YawFromHam(start.theta);
   const double dx = p.x - start.x, dy = p.y - start.y;
   return Planar{ std::cos(yaw0) * dx + std::sin(yaw0) * dy, -std::sin(yaw0) * dx + std::cos(yaw0) * dy,
-                 wrapAngle(rep103YawFromSeed(p.theta) - yaw0) };
+                 wrapAngle(rep103YawFromHam(p.theta) - yaw0) };
 }
 
 class OdometryIntegratorTest : public ::testing::Test
@@ -43,9 +43,9 @@ protected:
   // Drives a manoeuvre at a 0.01 s model step; dcx every 5 steps, gyro (true mean rate) every 2.
   void drive(OdometryIntegrator& odo, bool with_gyro, bool spoil_dcx_curvature, Planar& truth_out)
   {
-    const SeedPose start{ 5.0, -3.0, 0.7 };
+    const HamPose start{ 5.0, -3.0, 0.7 };
     VehicleModel model(vehicle_, start);
-    DcxSensor dcx(fine_, vehicle_, 0);
+    DcxMeasurementModel dcx(fine_, vehicle_, 0);
     double last_gyro_theta = start.theta;
     if (with_gyro)
       odo.addGyro(0.0, 0.0);  // the first gyro sample only starts the gyro's clock
@@ -126,7 +126,7 @@ TEST_F(OdometryIntegratorTest, ResultDoesNotDependOnTheOrderGyroAndDcxArrive)
 
 TEST_F(OdometryIntegratorTest, HeldSamplesGiveTheSameResultWhenTheGyroTrails)
 {
-  // The ROS layer holds each dcx sample until gyroReadyFor() (DeadReckoning::drain): this replays that
+  // The ROS layer holds each dcx sample until gyroReadyFor() (OdometryPublisher::drain): this replays that
   // loop with the gyro delivered `gyro_lag` s behind the motor controller, as a gyro simulator trailing
   // by the lockstep's lag (up to 0.2 s) is, and with no gyro at all before the first dcx. The estimate
   // must be the one of a gyro delivered on time: a rule that takes a trailing gyro for a silent one

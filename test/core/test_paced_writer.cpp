@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "romeo/core/backoff.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/paced_writer.h"
+#include "romeo/core/serial/backoff.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/serial/paced_writer.h"
 #include "wait_helpers.h"
 
 using romeo::PacedWriter;

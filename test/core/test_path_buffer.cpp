@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/path_buffer.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/display/path_buffer.h"
 
 namespace romeo
 {

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/random.h"
+#include "romeo/core/common/random.h"
 
 namespace romeo
 {

@@ -10,10 +10,10 @@
 
 #include <octomap/OcTree.h>
 
-#include "romeo/core/castray_reference.h"
-#include "romeo/core/random.h"
-#include "romeo/core/ray_caster.h"
-#include "romeo/core/world.h"
+#include "romeo/core/world/castray_reference.h"
+#include "romeo/core/common/random.h"
+#include "romeo/core/world/ray_caster.h"
+#include "romeo/core/world/world.h"
 
 #ifndef ROMEO_DEFAULT_WORLD
 #error "ROMEO_DEFAULT_WORLD must name the default world file (maps/campus.bt)"

@@ -9,8 +9,8 @@
 
 #include <octomap/OcTree.h>
 
-#include "romeo/core/random.h"
-#include "romeo/core/ray_caster.h"
+#include "romeo/core/common/random.h"
+#include "romeo/core/world/ray_caster.h"
 
 namespace romeo
 {

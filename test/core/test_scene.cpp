@@ -6,9 +6,9 @@
 
 #include <octomap/OcTree.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/random.h"
-#include "romeo/core/scene.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/common/random.h"
+#include "romeo/core/world/scene.h"
 
 namespace romeo
 {

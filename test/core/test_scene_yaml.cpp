@@ -11,8 +11,8 @@
 #include <octomap/OcTree.h>
 
 #include "map_input.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/scene.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/scene.h"
 
 #ifndef ROMEO_DEFAULT_WORLD
 #error "ROMEO_DEFAULT_WORLD must name the default world file (maps/campus.bt, next to campus.yaml)"

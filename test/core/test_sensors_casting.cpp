@@ -6,12 +6,12 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
-#include "romeo/core/cast_scene.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/laser_scanner.h"
-#include "romeo/core/scene.h"
-#include "romeo/core/sonar_ring.h"
-#include "romeo/core/world.h"
+#include "romeo/core/world/cast_scene.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/sensors/laser_scanner.h"
+#include "romeo/core/world/scene.h"
+#include "romeo/core/sensors/sonar_ring.h"
+#include "romeo/core/world/world.h"
 
 namespace romeo
 {

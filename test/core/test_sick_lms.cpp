@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/sick_lms.h"
-#include "romeo/core/sick_lms_commands.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/devices/sick_lms/sick_lms.h"
+#include "romeo/core/devices/sick_lms/sick_lms_commands.h"
 
 namespace romeo
 {

@@ -15,10 +15,10 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/sick_lms_device.h"
-#include "romeo/core/sick_lms_startup.h"
-#include "romeo/core/sick_lms_status.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/devices/sick_lms/sick_lms_device.h"
+#include "romeo/core/devices/sick_lms/sick_lms_startup.h"
+#include "romeo/core/devices/sick_lms/sick_lms_status.h"
 
 using namespace romeo;
 using namespace romeo::sick_lms;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "romeo/core/sonar_line.h"
+#include "romeo/core/devices/sonar_line/sonar_line.h"
 
 namespace romeo
 {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/step_grid.h"
+#include "romeo/core/time/step_grid.h"
 
 namespace
 {

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/teleop_keys.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/display/teleop_keys.h"
 
 namespace romeo
 {

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/command_guard.h"
-#include "romeo/core/config_check.h"
-#include "romeo/core/twist_command.h"
+#include "romeo/core/vehicle/command_guard.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/vehicle/twist_command.h"
 
 namespace romeo
 {
@@ -49,9 +49,9 @@ TEST_F(TwistCommandTest, ReversingKeepsTheYawRate)
   // Backing up with angular.z > 0: the nose swings left (counter-clockwise), so the wheels steer right.
   const TwistCommand c = yawRate(-0.5, 0.1);
   EXPECT_DOUBLE_EQ(c.reference.curvature, -0.2);
-  EXPECT_DOUBLE_EQ(c.reference.speed * c.reference.curvature, 0.1);  // the seed's theta' = v gamma
+  EXPECT_DOUBLE_EQ(c.reference.speed * c.reference.curvature, 0.1);  // the original HAM's theta' = v gamma
   // The model agrees: heading grows while the vehicle moves backwards.
-  VehicleModel model(vehicle_, SeedPose{});
+  VehicleModel model(vehicle_, HamPose{});
   VehicleState s;
   s.speed = -0.5;
   s.curvature = -0.2;

@@ -1,9 +1,9 @@
-// The seed's model against its analytic solutions: lag step responses, circles, straight lines.
+// The original HAM's model against its analytic solutions: lag step responses, circles, straight lines.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/vehicle_model.h"
+#include "romeo/core/vehicle/vehicle_model.h"
 
 namespace romeo
 {
@@ -16,7 +16,7 @@ protected:
   VehicleConfig config_;
   const double dt_ = 0.05;
 
-  VehicleModel atSteadyState(const SeedPose& pose, double v, double gamma) const
+  VehicleModel atSteadyState(const HamPose& pose, double v, double gamma) const
   {
     VehicleModel model(config_, pose);
     VehicleState s;
@@ -30,7 +30,7 @@ protected:
 
 TEST_F(VehicleModelTest, SpeedLagFollowsTheAnalyticExponential)
 {
-  VehicleModel model(config_, SeedPose{});
+  VehicleModel model(config_, HamPose{});
   const double vd = 2.0;
   for (int k = 1; k <= 200; ++k)
   {
@@ -42,7 +42,7 @@ TEST_F(VehicleModelTest, SpeedLagFollowsTheAnalyticExponential)
 
 TEST_F(VehicleModelTest, CurvatureLagFollowsTheAnalyticExponential)
 {
-  VehicleModel model(config_, SeedPose{});
+  VehicleModel model(config_, HamPose{});
   const double gd = -0.2;
   for (int k = 1; k <= 100; ++k)
   {
@@ -54,7 +54,7 @@ TEST_F(VehicleModelTest, CurvatureLagFollowsTheAnalyticExponential)
 
 TEST_F(VehicleModelTest, SpeedLagDistanceIsTheIntegralOfTheExponential)
 {
-  VehicleModel model(config_, SeedPose{});
+  VehicleModel model(config_, HamPose{});
   const double vd = 3.0, tv = config_.speed_time_constant;
   for (int k = 0; k < 100; ++k)
     model.step(DriveReference{ vd, 0.0 }, dt_);
@@ -71,14 +71,14 @@ TEST_F(VehicleModelTest, ConstantSpeedAndCurvatureTraceTheAnalyticCircle)
   for (double heading_deg : { 0.0, 37.0, 90.0, 180.0, -135.0, 300.0 })
   {
     const double th0 = heading_deg * M_PI / 180.0;
-    const SeedPose start{ 3.0, -4.0, th0 };
+    const HamPose start{ 3.0, -4.0, th0 };
     VehicleModel model = atSteadyState(start, v, gamma);
     // Centre of rotation: one radius to the left of the heading (-sin, cos) => left is (-cos, -sin).
     const double cx = start.x - radius * std::cos(th0), cy = start.y - radius * std::sin(th0);
     for (int k = 1; k <= 20000; ++k)  // 1000 s, about 80 laps
     {
       model.step(DriveReference{ v, gamma }, dt_);
-      const SeedPose& p = model.state().pose;
+      const HamPose& p = model.state().pose;
       ASSERT_NEAR(std::hypot(p.x - cx, p.y - cy), radius, 1e-7) << "heading " << heading_deg << " step " << k;
       const double th = th0 + v * gamma * k * dt_;
       ASSERT_NEAR(wrapAngle(p.theta - th), 0.0, 1e-9);
@@ -94,14 +94,14 @@ TEST_F(VehicleModelTest, StraightLineInEachQuadrant)
   for (double heading_deg : { 45.0, 135.0, 225.0, 315.0 })
   {
     const double th0 = heading_deg * M_PI / 180.0;
-    VehicleModel model = atSteadyState(SeedPose{ 1.0, 2.0, th0 }, v, 0.0);
+    VehicleModel model = atSteadyState(HamPose{ 1.0, 2.0, th0 }, v, 0.0);
     for (int k = 0; k < 1000; ++k)
       model.step(DriveReference{ v, 0.0 }, dt_);
     const double d = v * 1000 * dt_;
     EXPECT_NEAR(model.state().pose.x, 1.0 - d * std::sin(th0), 1e-9) << heading_deg;
     EXPECT_NEAR(model.state().pose.y, 2.0 + d * std::cos(th0), 1e-9) << heading_deg;
     EXPECT_NEAR(wrapAngle(model.state().pose.theta - th0), 0.0, 1e-12);
-    // Quadrant check in the seed's convention: 45 deg from +Y CCW points to -x, +y.
+    // Quadrant check in the original HAM's convention: 45 deg from +Y CCW points to -x, +y.
     if (heading_deg == 45.0)
     {
       EXPECT_LT(model.state().pose.x, 1.0);
@@ -113,7 +113,7 @@ TEST_F(VehicleModelTest, StraightLineInEachQuadrant)
 TEST_F(VehicleModelTest, ReversingOnACircleStaysOnIt)
 {
   const double v = -0.8, gamma = 0.3;
-  VehicleModel model = atSteadyState(SeedPose{ 0.0, 0.0, 0.0 }, v, gamma);
+  VehicleModel model = atSteadyState(HamPose{ 0.0, 0.0, 0.0 }, v, gamma);
   const double cx = -1.0 / gamma, cy = 0.0;
   for (int k = 0; k < 2000; ++k)
     model.step(DriveReference{ v, gamma }, dt_);
@@ -126,7 +126,7 @@ TEST_F(VehicleModelTest, TurnedCountsTheHeadingChangeUnwrapped)
   // Three laps and a quarter of a 5 m circle at 1 m/s, then as far back in reverse (min_speed is -1):
   // theta wraps, turned does not, and it is signed with the yaw rate v * gamma.
   const double v = 1.0, gamma = 0.2, lap = 2.0 * M_PI / (v * gamma);  // s per lap
-  VehicleModel model = atSteadyState(SeedPose{ 0.0, 0.0, 0.0 }, v, gamma);
+  VehicleModel model = atSteadyState(HamPose{ 0.0, 0.0, 0.0 }, v, gamma);
   const int steps = static_cast<int>(std::lround(3.25 * lap / dt_));
   for (int k = 0; k < steps; ++k)
     model.step(DriveReference{ v, gamma }, dt_);
@@ -143,7 +143,7 @@ TEST_F(VehicleModelTest, TurnedCountsTheHeadingChangeUnwrapped)
 
 TEST_F(VehicleModelTest, ReferencesAreClampedBeforeTheyAreApplied)
 {
-  VehicleModel model(config_, SeedPose{});
+  VehicleModel model(config_, HamPose{});
   model.step(DriveReference{ 12.0, 3.0 }, dt_);
   EXPECT_DOUBLE_EQ(model.appliedReference().speed, config_.max_speed);
   EXPECT_DOUBLE_EQ(model.appliedReference().curvature, config_.maxCurvature());
@@ -174,7 +174,7 @@ TEST_F(VehicleModelTest, ClampReferenceReportsWhatChanged)
 TEST_F(VehicleModelTest, RateLimitsBoundTheReferenceChange)
 {
   config_.rate_limits = true;
-  VehicleModel model(config_, SeedPose{});
+  VehicleModel model(config_, HamPose{});
   model.step(DriveReference{ 5.0, 0.3 }, dt_);
   EXPECT_NEAR(model.appliedReference().speed, config_.max_acceleration * dt_, 1e-12);
   EXPECT_NEAR(std::atan(model.appliedReference().curvature * config_.wheelbase), config_.max_steering_rate * dt_,
@@ -189,7 +189,7 @@ TEST_F(VehicleModelTest, RateLimitsBoundTheReferenceChange)
 
 TEST_F(VehicleModelTest, NonPositiveDtDoesNothing)
 {
-  VehicleModel model(config_, SeedPose{ 1.0, 2.0, 0.5 });
+  VehicleModel model(config_, HamPose{ 1.0, 2.0, 0.5 });
   model.step(DriveReference{ 2.0, 0.1 }, 0.0);
   model.step(DriveReference{ 2.0, 0.1 }, -1.0);
   EXPECT_EQ(model.state().pose.x, 1.0);

@@ -10,8 +10,8 @@
 #include <octomap/ColorOcTree.h>
 #include <octomap/OcTree.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/world.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/world/world.h"
 
 namespace romeo
 {

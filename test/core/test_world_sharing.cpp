@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
-#include "romeo/core/scene.h"
-#include "romeo/core/world_cache.h"
-#include "romeo/core/world_voxels.h"
+#include "romeo/core/world/scene.h"
+#include "romeo/core/world/world_cache.h"
+#include "romeo/core/world/world_voxels.h"
 
 namespace romeo
 {

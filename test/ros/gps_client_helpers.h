@@ -16,9 +16,9 @@
 #include <ros/ros.h>
 
 #include "romeo/DriveCommand.h"
-#include "romeo/core/geodesy.h"
-#include "romeo/core/gnss_profile.h"
-#include "romeo/ros/urdf_mount.h"
+#include "romeo/core/world/geodesy.h"
+#include "romeo/core/noise/gps_profile.h"
+#include "romeo/ros/common/urdf_mount.h"
 #include "sensor_test_helpers.h"
 #include "test_helpers.h"
 
@@ -70,7 +70,7 @@ public:
     nh_.getParam("gps_emulator/geoid_separation", separation);
     nh_.getParam("gps_emulator/profile", profile);
     const romeo::EnuGeodesy geodesy(romeo::GeodeticDatum{ lat0, lon0, alt0 });
-    const double sigma_up = romeo::gnssProfileParams(romeo::gnssProfileFromName(profile)).totalSigmaV();
+    const double sigma_up = romeo::gpsProfileParams(romeo::gpsProfileFromName(profile)).totalSigmaV();
     const Eigen::Vector3d antenna = romeo::readMount(nh_, "base_link", "gps_link").translation();
     int compared = 0;
     double worst = 0.0;

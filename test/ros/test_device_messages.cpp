@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/ros/dcx_publisher.h"
-#include "romeo/ros/gps_publisher.h"
-#include "romeo/ros/joint_states_publisher.h"
-#include "romeo/ros/laser_publisher.h"
-#include "romeo/ros/sonar_publisher.h"
+#include "romeo/ros/common/dcx_publisher.h"
+#include "romeo/ros/common/gps_publisher.h"
+#include "romeo/ros/common/joint_states_publisher.h"
+#include "romeo/ros/common/laser_publisher.h"
+#include "romeo/ros/common/sonar_publisher.h"
 
 namespace romeo
 {
@@ -93,11 +93,11 @@ TEST(JointStateMessages, AckermannAnglesAndWheelSpin)
   EXPECT_GT(left.position[0], left.position[1]) << "the inner (left) wheel steers more";
 }
 
-GnssFix fixWith(GnssCovariance covariance)
+GpsFix fixWith(GpsCovarianceType covariance)
 {
-  GnssFix f;
+  GpsFix f;
   f.stamp = 10.0;
-  f.fix_type = GnssFixType::kDgps;
+  f.fix_type = GpsFixType::kDgps;
   f.lat_deg = 37.41;
   f.lon_deg = -6.0;
   f.position_sigma = Eigen::Vector3d(0.6, 0.6, 1.2);
@@ -109,13 +109,13 @@ TEST(GpsCovariance, KnownApproximatedUnknown)
 {
   const GpsPublisherConfig c{ "romeo4/gps_link" };
   using sensor_msgs::NavSatFix;
-  EXPECT_EQ(navSatFixOf(fixWith(GnssCovariance::kKnown), c).position_covariance_type,
+  EXPECT_EQ(navSatFixOf(fixWith(GpsCovarianceType::kKnown), c).position_covariance_type,
             NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN);
-  const NavSatFix approx = navSatFixOf(fixWith(GnssCovariance::kApproximated), c);
+  const NavSatFix approx = navSatFixOf(fixWith(GpsCovarianceType::kApproximated), c);
   EXPECT_EQ(approx.position_covariance_type, NavSatFix::COVARIANCE_TYPE_APPROXIMATED);
   EXPECT_DOUBLE_EQ(approx.position_covariance[0], 0.36);
   EXPECT_DOUBLE_EQ(approx.position_covariance[8], 1.44);
-  const NavSatFix unknown = navSatFixOf(fixWith(GnssCovariance::kUnknown), c);
+  const NavSatFix unknown = navSatFixOf(fixWith(GpsCovarianceType::kUnknown), c);
   EXPECT_EQ(unknown.position_covariance_type, NavSatFix::COVARIANCE_TYPE_UNKNOWN);
   EXPECT_EQ(unknown.position_covariance[0], 0.0);
   EXPECT_EQ(unknown.latitude, 37.41) << "a position without a covariance is still a position";

@@ -17,7 +17,7 @@
 
 #include "romeo/DcxState.h"
 #include "romeo/DriveCommand.h"
-#include "romeo/ros/urdf_mount.h"
+#include "romeo/ros/common/urdf_mount.h"
 #include "sensor_test_helpers.h"
 #include "test_helpers.h"
 

@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/dsp3000.h"
-#include "romeo/core/emulated_port.h"
+#include "romeo/core/devices/dsp3000/dsp3000.h"
+#include "romeo/core/serial/emulated_port.h"
 #include "test_helpers.h"
 
 using romeo_test::Recorder;

@@ -25,9 +25,9 @@
 #include <mrpt/hwdrivers/CSickLaserSerial.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
-#include "romeo/core/castray_reference.h"
-#include "romeo/core/world.h"
-#include "romeo/ros/urdf_mount.h"
+#include "romeo/core/world/castray_reference.h"
+#include "romeo/core/world/world.h"
+#include "romeo/ros/common/urdf_mount.h"
 #include "test_helpers.h"
 
 using romeo_test::masterPublisherCount;

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/ros/path_recorder.h"
+#include "romeo/ros/display/path_recorder.h"
 
 namespace romeo
 {

@@ -10,8 +10,8 @@
 #include <nodelet/NodeletLoad.h>
 
 #include "romeo/DriveCommand.h"
-#include "romeo/core/config_check.h"
-#include "romeo/ros/path_recorder.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/ros/display/path_recorder.h"
 #include "test_helpers.h"
 
 using romeo_test::Recorder;

@@ -1,6 +1,6 @@
-// Over ROS (seed_timing.test): the seed-fidelity parameters. config/seed_timing.yaml, loaded through
-// sim.launch's `overrides`, times every sensor at the seed's T_CONTROL of 50 ms; cmd_timeout 0 keeps the
-// last reference when commands stop, as the seed's HAM does; dcx_speed_at rear_left measures the speed
+// Over ROS (seed_timing.test): the original-HAM fidelity parameters. config/seed_timing.yaml, loaded through
+// sim.launch's `overrides`, times every sensor at the original HAM's T_CONTROL of 50 ms; cmd_timeout 0 keeps the
+// last reference when commands stop, as the original HAM does; dcx_speed_at rear_left measures the speed
 // at the rear left wheel, v (1 - gamma track / 2) on a curve.
 #include <cmath>
 #include <string>

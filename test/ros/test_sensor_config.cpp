@@ -9,9 +9,9 @@
 #include <nodelet/NodeletLoad.h>
 #include <ros/ros.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/ros/gps_simulator.h"
-#include "romeo/ros/gyro_simulator.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/ros/sim/gps_simulator.h"
+#include "romeo/ros/sim/gyro_simulator.h"
 #include "test_helpers.h"
 
 namespace romeo
@@ -22,22 +22,22 @@ namespace
 TEST(SensorConfig, ShippedYamlIsTheCoreDefault)
 {
   const GpsSimulatorConfig gps = readGpsSimulatorConfig(ros::NodeHandle("/shipped_gps"));
-  const GnssConfig d;
+  const GpsConfig d;
   EXPECT_EQ(gps.link, "gps_link");
-  EXPECT_EQ(gps.gnss.datum.lat_deg, d.datum.lat_deg);
-  EXPECT_EQ(gps.gnss.datum.lon_deg, d.datum.lon_deg);
-  EXPECT_EQ(gps.gnss.datum.alt_m, d.datum.alt_m);
-  EXPECT_EQ(gps.gnss.rate_hz, d.rate_hz);
-  EXPECT_EQ(gps.gnss.latency_s, d.latency_s);
-  EXPECT_EQ(gps.gnss.profile, GnssProfile::kDgps);
-  EXPECT_FALSE(gps.gnss.white_sigma_h || gps.gnss.white_sigma_v || gps.gnss.gm_sigma_h || gps.gnss.gm_sigma_v ||
-               gps.gnss.gm_tau_h || gps.gnss.gm_tau_v);  // the profile decides
-  EXPECT_EQ(gps.gnss.gm_start_steady_state, d.gm_start_steady_state);
-  EXPECT_EQ(gps.gnss.vel_sigma_h, d.vel_sigma_h);
-  EXPECT_EQ(gps.gnss.vel_sigma_v, d.vel_sigma_v);
-  EXPECT_TRUE(gps.gnss.outages.empty());
-  EXPECT_EQ(gps.gnss.random_outage_interval_s, d.random_outage_interval_s);
-  EXPECT_EQ(gps.gnss.random_outage_duration_s, d.random_outage_duration_s);
+  EXPECT_EQ(gps.gps.datum.lat_deg, d.datum.lat_deg);
+  EXPECT_EQ(gps.gps.datum.lon_deg, d.datum.lon_deg);
+  EXPECT_EQ(gps.gps.datum.alt_m, d.datum.alt_m);
+  EXPECT_EQ(gps.gps.rate_hz, d.rate_hz);
+  EXPECT_EQ(gps.gps.latency_s, d.latency_s);
+  EXPECT_EQ(gps.gps.profile, GpsProfile::kDgps);
+  EXPECT_FALSE(gps.gps.white_sigma_h || gps.gps.white_sigma_v || gps.gps.gm_sigma_h || gps.gps.gm_sigma_v ||
+               gps.gps.gm_tau_h || gps.gps.gm_tau_v);  // the profile decides
+  EXPECT_EQ(gps.gps.gm_start_steady_state, d.gm_start_steady_state);
+  EXPECT_EQ(gps.gps.vel_sigma_h, d.vel_sigma_h);
+  EXPECT_EQ(gps.gps.vel_sigma_v, d.vel_sigma_v);
+  EXPECT_TRUE(gps.gps.outages.empty());
+  EXPECT_EQ(gps.gps.random_outage_interval_s, d.random_outage_interval_s);
+  EXPECT_EQ(gps.gps.random_outage_duration_s, d.random_outage_duration_s);
 
   const GyroSimulatorConfig gyro = readGyroSimulatorConfig(ros::NodeHandle("/shipped_gyro"));
   const GyroConfig g;

@@ -5,12 +5,12 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/core/config_check.h"
-#include "romeo/core/random.h"
-#include "romeo/ros/gps_publisher.h"
-#include "romeo/ros/gps_simulator.h"
-#include "romeo/ros/gyro_publisher.h"
-#include "romeo/ros/sensor_seed.h"
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/common/random.h"
+#include "romeo/ros/common/gps_publisher.h"
+#include "romeo/ros/sim/gps_simulator.h"
+#include "romeo/ros/common/gyro_publisher.h"
+#include "romeo/ros/common/sensor_seed.h"
 
 namespace romeo
 {
@@ -21,12 +21,12 @@ const GpsPublisherConfig kGps{ "romeo4/gps_link" };
 const GyroPublisherConfig kGyro{ "romeo4/gyro_link" };
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-GnssFix validFix()
+GpsFix validFix()
 {
-  GnssFix f;
+  GpsFix f;
   f.stamp = 1234.2;
   f.release_time = 1234.3;
-  f.fix_type = GnssFixType::kDgps;
+  f.fix_type = GpsFixType::kDgps;
   f.lat_deg = 37.41;
   f.lon_deg = -6.0;
   f.alt_m = 12.0;
@@ -38,11 +38,11 @@ GnssFix validFix()
 
 TEST(GpsMessages, StatusPerFixType)
 {
-  EXPECT_EQ(navSatStatusOf(GnssFixType::kNoFix), -1);
-  EXPECT_EQ(navSatStatusOf(GnssFixType::kStandalone), 0);
-  EXPECT_EQ(navSatStatusOf(GnssFixType::kSbas), 1);
-  EXPECT_EQ(navSatStatusOf(GnssFixType::kDgps), 2);
-  EXPECT_EQ(navSatStatusOf(GnssFixType::kRtk), 2);
+  EXPECT_EQ(navSatStatusOf(GpsFixType::kNoFix), -1);
+  EXPECT_EQ(navSatStatusOf(GpsFixType::kStandalone), 0);
+  EXPECT_EQ(navSatStatusOf(GpsFixType::kSbas), 1);
+  EXPECT_EQ(navSatStatusOf(GpsFixType::kDgps), 2);
+  EXPECT_EQ(navSatStatusOf(GpsFixType::kRtk), 2);
 }
 
 TEST(GpsMessages, ValidFixCarriesPositionAndDiagonalCovariance)
@@ -63,7 +63,7 @@ TEST(GpsMessages, ValidFixCarriesPositionAndDiagonalCovariance)
 
 TEST(GpsMessages, NoFixIsMarkedAndCarriesNoPosition)
 {
-  GnssFix f;  // what the model emits during an outage
+  GpsFix f;  // what the model emits during an outage
   f.stamp = 10.0;
   const sensor_msgs::NavSatFix m = navSatFixOf(f, kGps);
   EXPECT_EQ(m.status.status, sensor_msgs::NavSatStatus::STATUS_NO_FIX);
@@ -99,28 +99,28 @@ TEST(GpsMessages, VelocityIsEnuWithUnmeasuredAngularPart)
 
 TEST(GpsMessages, PublishedCovarianceIsTheModelsTotalVariance)
 {
-  for (GnssProfile p : { GnssProfile::kStandalone, GnssProfile::kSbas, GnssProfile::kDgps, GnssProfile::kRtk })
+  for (GpsProfile p : { GpsProfile::kStandalone, GpsProfile::kSbas, GpsProfile::kDgps, GpsProfile::kRtk })
   {
-    GnssConfig c;
+    GpsConfig c;
     c.profile = p;
     c.latency_s = 0.0;
-    GnssModel model(c);
-    const std::vector<GnssFix> fixes = model.update(0.0, Eigen::Vector3d(1, 2, 3), Eigen::Vector3d::Zero());
+    GpsModel model(c);
+    const std::vector<GpsFix> fixes = model.update(0.0, Eigen::Vector3d(1, 2, 3), Eigen::Vector3d::Zero());
     ASSERT_EQ(fixes.size(), 1u);
     const sensor_msgs::NavSatFix m = navSatFixOf(fixes[0], kGps);
-    const GnssErrorParams e = gnssProfileParams(p);
+    const GpsErrorParams e = gpsProfileParams(p);
     const double h = e.white_sigma_h * e.white_sigma_h + e.gm_sigma_h * e.gm_sigma_h;
     const double v = e.white_sigma_v * e.white_sigma_v + e.gm_sigma_v * e.gm_sigma_v;
-    EXPECT_NEAR(m.position_covariance[0], h, 1e-12) << gnssProfileName(p);
-    EXPECT_NEAR(m.position_covariance[4], h, 1e-12) << gnssProfileName(p);
-    EXPECT_NEAR(m.position_covariance[8], v, 1e-12) << gnssProfileName(p);
+    EXPECT_NEAR(m.position_covariance[0], h, 1e-12) << gpsProfileName(p);
+    EXPECT_NEAR(m.position_covariance[4], h, 1e-12) << gpsProfileName(p);
+    EXPECT_NEAR(m.position_covariance[8], v, 1e-12) << gpsProfileName(p);
   }
 }
 
 TEST(GpsMessages, NonFiniteOrBadStampIsNotPublishable)
 {
   EXPECT_TRUE(publishable(validFix()));
-  GnssFix f = validFix();
+  GpsFix f = validFix();
   f.lon_deg = kNan;
   EXPECT_FALSE(publishable(f));
   f = validFix();
@@ -182,7 +182,7 @@ TEST(OutagesParameter, PairsAndMapsOfNumbers)
   map["start"] = 120;
   map["end"] = 150.5;
   list[1] = map;
-  const std::vector<GnssOutage> o = parseOutages(list);
+  const std::vector<GpsOutage> o = parseOutages(list);
   ASSERT_EQ(o.size(), 2u);
   EXPECT_EQ(o[0].start_s, 30.0);
   EXPECT_EQ(o[0].end_s, 45.0);
@@ -193,9 +193,9 @@ TEST(OutagesParameter, PairsAndMapsOfNumbers)
   empty.setSize(0);
   EXPECT_TRUE(parseOutages(empty).empty());
 
-  GnssConfig c;
+  GpsConfig c;
   c.outages = o;
-  const GnssConfig shifted = shiftedOutages(c, 1000.0);
+  const GpsConfig shifted = shiftedOutages(c, 1000.0);
   EXPECT_EQ(shifted.outages[0].start_s, 1030.0);
   EXPECT_EQ(shifted.outages[1].end_s, 1150.5);
 }

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "romeo/DriveCommand.h"
-#include "romeo/ros/urdf_mount.h"
+#include "romeo/ros/common/urdf_mount.h"
 #include "sensor_test_helpers.h"
 #include "test_helpers.h"
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "romeo/ros/joint_tf.h"
-#include "romeo/ros/urdf_mount.h"
+#include "romeo/ros/common/joint_tf.h"
+#include "romeo/ros/common/urdf_mount.h"
 
 namespace
 {

@@ -1,0 +1,111 @@
+// Lockstep between a simulated clock and the heartbeat of the simulation in one process (one nodelet
+// manager). Producers (MotionSimulators) must have finished the step at time t before the clock may pass
+// t; consumers (sensor simulators, odometry, ...) may trail their group's producers by at most `lag`
+// seconds. With the clock held back this way, no step is skipped and no message is dropped, so a run
+// replays bit-identically at any real-time factor. Times are seconds of simulated time.
+#ifndef ROMEO_CORE_TIME_STEP_BARRIER_H
+#define ROMEO_CORE_TIME_STEP_BARRIER_H
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <string>
+
+namespace romeo
+{
+
+/// A process-wide gate; thread-safe.
+class StepBarrier
+{
+public:
+  enum class Role
+  {
+    Producer,  ///< steps the model: the clock waits until it has completed the current step
+    Consumer,  ///< processes a producer's output: the clock waits until it is within lag of it
+    Periodic   ///< called by the clock at its own period (joinPeriodic)
+  };
+
+  /// The barrier of this process.
+  static StepBarrier& instance();
+
+  /// Adds a participant of `group` (e.g. the robot namespace); its progress starts at the clock's
+  /// current time. Returns its id.
+  int join(const std::string& name, Role role, const std::string& group);
+  /// Adds a consumer that the in-process clock calls at its own period (s): handler(t) for each time
+  /// t = k * period once every producer has completed t (from the clock's thread: it should hand the
+  /// work to its own thread and return). Each call must be answered by finish(id, t); the clock does not
+  /// pass t + lag before it is. Returns its id.
+  int joinPeriodic(const std::string& name, const std::string& group, double period,
+                   std::function<void(double)> handler);
+  /// A periodic consumer has processed time t.
+  void finish(int id, double t);
+  /// Called by the clock once every producer has completed t: hands out the periodic times <= t.
+  void dispatch(double t);
+  /// Removes a participant (e.g. an unloaded nodelet).
+  void leave(int id);
+  /// The participant has processed everything up to time t (s).
+  void report(int id, double t);
+  /// The clock's current time (s); new participants start there.
+  void setTime(double t);
+  /// The clock begins at t0 (s): members that joined earlier have nothing to do before it.
+  void start(double t0);
+  /// The clock's current time (s), exact (the process's ROS time follows /clock, which may be thinned).
+  double time() const;
+
+  /// A producer's way to be stepped by an in-process clock: called with each new time t (s), from the
+  /// clock's thread; the handler should hand the step to its own thread and return at once.
+  void setTickHandler(int id, std::function<void(double)> handler);
+  /// Called by the in-process clock: from now on it drives the producers (they stop their own timers).
+  void claim();
+  /// True once an in-process clock drives the producers.
+  bool claimed() const;
+  /// Calls every producer's tick handler with t (the clock's thread).
+  void tick(double t);
+
+  /// True when every producer has progress >= t and every consumer of a group with producers has
+  /// progress >= t - lag. Consumers of groups without producers never hold. Makes (t, lag) the target
+  /// that report() counts against.
+  bool clear(double t, double lag);
+  /// Waits up to timeout_s of wall time for clear(t, lag); returns it.
+  bool waitClear(double t, double lag, double timeout_s);
+  /// The name of a participant holding the clock at (t, lag), or "" (for diagnostics).
+  std::string holder(double t, double lag);
+  /// Participants joined so far and still present.
+  std::size_t size() const;
+
+private:
+  struct Member
+  {
+    std::string name;
+    Role role;
+    std::string group;
+    double progress;
+    std::function<void(double)> on_tick;
+    double period = 0.0;             ///< Periodic: s
+    std::int64_t next_k = 0;         ///< Periodic: index of the next time to hand out
+    std::deque<double> outstanding;  ///< Periodic: handed out, not finished
+  };
+  bool behindLocked(const Member& m) const;
+  double thresholdLocked(const Member& m) const;
+  void recountLocked();
+  void setTargetLocked(double t, double lag);
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::map<int, Member> members_;
+  int next_id_ = 0;
+  double time_ = 0.0;
+  bool claimed_ = false;
+  std::map<std::string, int> producers_per_group_;
+  double target_t_ = -std::numeric_limits<double>::infinity();
+  double target_lag_ = 0.0;
+  std::size_t pending_ = 0;  ///< members below their threshold for the current target
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_TIME_STEP_BARRIER_H

@@ -1,0 +1,47 @@
+// Reading parameters strictly: every read has a default, and a parameter that is present but of the
+// wrong type is an error naming it (roscpp's param() would silently fall back to the default).
+#ifndef ROMEO_ROS_COMMON_PARAMS_H
+#define ROMEO_ROS_COMMON_PARAMS_H
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ros/names.h>
+#include <ros/node_handle.h>
+
+namespace romeo
+{
+
+/// Reads `name` from nh into value (left untouched when absent); throws ConfigError on a wrong type.
+void readParam(const ros::NodeHandle& nh, const std::string& name, double& value);
+void readParam(const ros::NodeHandle& nh, const std::string& name, int& value);
+void readParam(const ros::NodeHandle& nh, const std::string& name, bool& value);
+void readParam(const ros::NodeHandle& nh, const std::string& name, std::string& value);
+/// A list of numbers (ints are accepted as doubles).
+void readParam(const ros::NodeHandle& nh, const std::string& name, std::vector<double>& value);
+/// Seeds are non-negative integers on the parameter server (XmlRpc has 32-bit ints only).
+void readSeed(const ros::NodeHandle& nh, const std::string& name, std::uint64_t& value);
+
+/// Per-robot tf frame names: `<frame_prefix>/<name>`. frame_prefix is looked up upwards from nh
+/// (like robot_state_publisher's tf_prefix) and defaults to the namespace, e.g. "romeo3".
+struct RobotFrames
+{
+  std::string world = "map";  ///< shared world frame (ENU), no prefix
+  std::string odom;           ///< e.g. romeo3/odom
+  std::string base;           ///< e.g. romeo3/base_link
+  std::string prefix;         ///< e.g. romeo3 (empty: no prefix)
+
+  /// The robot's frame for a URDF link, e.g. frame("gps_link") = "romeo3/gps_link".
+  std::string frame(const std::string& link) const;
+
+  /// Reads frame_prefix, world_frame, odom_frame, base_frame; throws ConfigError on bad names.
+  static RobotFrames read(const ros::NodeHandle& private_nh);
+};
+
+/// `prefix/name`, or `name` when the prefix is empty; never a leading '/' (tf2 rejects it).
+std::string prefixedFrame(const std::string& prefix, const std::string& name);
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_COMMON_PARAMS_H

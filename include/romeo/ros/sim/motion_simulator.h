@@ -1,0 +1,92 @@
+// ROS side of the original HAM's control thread. Every step_period (the simulation's heartbeat) it steps the
+// vehicle model with the guarded reference and publishes the true pose (a step the timer skipped on a
+// loaded machine is made up at the next tick); every control_period it
+// publishes the DCX data and the joint states. Sensor simulators take their timing from the
+// ground_truth stamps, so the whole vehicle follows this one clock.
+// Topics (relative to the robot's namespace): cmd, cmd_vel (in), dcx, ground_truth, joint_states (out).
+// In hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx) and
+// cmd_vel to hil/cmd_vel, so the vehicle is driven, and measured, through the DCX serial line and its
+// driver.
+// With a romeo/SimClock in the same manager, the clock hands every step to this nodelet directly (the
+// lockstep that makes runs replay) and the ROS timer is stopped. Every step's true pose also goes to the
+// manager's FleetRegistry, where the other vehicles' sensors see this one.
+#ifndef ROMEO_ROS_SIM_MOTION_SIMULATOR_H
+#define ROMEO_ROS_SIM_MOTION_SIMULATOR_H
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include <ros/ros.h>
+
+#include "romeo/core/vehicle/wheel_geometry.h"
+#include "romeo/core/vehicle/dcx_measurement.h"
+#include "romeo/core/vehicle/motion_config.h"
+#include "romeo/core/time/step_grid.h"
+#include "romeo/core/vehicle/vehicle_model.h"
+#include "romeo/ros/common/barrier_member.h"
+#include "romeo/ros/common/command_input.h"
+#include "romeo/ros/common/dcx_publisher.h"
+#include "romeo/ros/common/diagnostics.h"
+#include "romeo/ros/common/joint_states_publisher.h"
+#include "romeo/ros/common/model_params.h"
+#include "romeo/ros/common/params.h"
+#include "romeo/ros/common/urdf_mount.h"
+#include "romeo/ros/common/numbered_publisher.h"
+
+namespace romeo
+{
+
+/// Owns the model, the command input (guard) and the DCX sensor of one vehicle.
+class MotionSimulator
+{
+public:
+  /// nh: the robot's namespace (topics); config validated; frames from RobotFrames::read; robot_id and
+  /// body: how the other vehicles' sensors in this manager see this one. diagnostic_period
+  /// (readDiagnosticPeriod): "<log_name>: simulation", the achieved real-time factor and the watchdog.
+  MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
+                  const std::string& log_name, int robot_id, const BodyBox& body, double diagnostic_period = 0.0);
+  ~MotionSimulator();
+
+private:
+  void timerCb(const ros::TimerEvent& event);
+  /// One physics step ending at stamp, with its dcx/joint_states (every control period) and truth.
+  void step(const ros::Time& stamp);
+  void publishTruth(const ros::Time& stamp);
+  void postTruth(const ros::Time& stamp);
+  void simulationStatus(DiagnosticStatus& status);
+
+  /// Most skipped timer ticks made up in one callback (1 s of 0.01 s steps); more is a new clock.
+  static constexpr std::int64_t kMaxCatchUp = 100;
+
+  MotionConfig config_;
+  RobotFrames frames_;
+  std::string log_name_;
+  VehicleModel model_;
+  CommandInput input_;
+  DcxMeasurementModel dcx_sensor_;
+  WheelSpin wheel_spin_;
+  int steps_since_control_ = 0;
+
+  DcxPublisher dcx_publisher_;
+  JointStatesPublisher joints_publisher_;
+  StepGrid grid_;  ///< which steps each timer tick is due
+  NumberedPublisher truth_pub_;
+  ros::Timer timer_;
+  ros::CallbackQueueInterface* queue_;
+  int body_;  ///< handle in the FleetRegistry
+  BarrierMember barrier_;
+  // Progress, for diagnostics only (never read by the simulation).
+  std::atomic<std::uint64_t> steps_{ 0 };        ///< physics steps made
+  std::atomic<std::uint64_t> made_up_{ 0 };      ///< of which the timer made up after falling behind
+  std::atomic<std::int64_t> last_step_ns_{ -1 }; ///< stamp of the last step
+  bool lockstep_ = false;                         ///< the last step came from an in-process SimClock
+  std::uint64_t reported_steps_ = 0;
+  std::int64_t reported_step_ns_ = -1;
+  ros::WallTime reported_wall_;
+  Diagnostics diagnostics_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_SIM_MOTION_SIMULATOR_H

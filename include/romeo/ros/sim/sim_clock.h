@@ -1,0 +1,60 @@
+// The simulated clock: publishes /clock (rosgraph_msgs/Clock) in steps of `step` seconds at
+// real_time_factor times wall speed (0 = as fast as possible), holding each step until the process's
+// StepBarrier is clear, so that every MotionSimulator steps exactly once per tick and no consumer falls
+// behind. Runs on wall time in its own thread (a sim-time timer would wait on itself).
+#ifndef ROMEO_ROS_SIM_SIM_CLOCK_H
+#define ROMEO_ROS_SIM_SIM_CLOCK_H
+
+#include <atomic>
+#include <string>
+#include <thread>
+
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+
+namespace romeo
+{
+
+/// Parameters of the clock.
+struct SimClockConfig
+{
+  double real_time_factor = 1.0;  ///< simulated seconds per wall second; 0 = as fast as possible
+  double step = 0.01;             ///< s per tick: the vehicles' step_period
+  double start_time = 1.0;        ///< s, first published time; > 0, since ROS time 0 means "no time
+                                  ///< yet" and nodes such as robot_state_publisher wait for more
+  double lag = 0.2;               ///< s a consumer may trail its producers
+  int wait_for = 0;               ///< barrier participants to wait for before the first tick
+  bool autostart = true;          ///< false: hold at start_time until ~start is called
+  double clock_period = 0.0;      ///< s of simulated time between /clock messages (0: every tick); the
+                                  ///< steps themselves are never thinned, only what the graph hears
+
+  void validate() const;
+};
+
+/// Reads and validates the clock parameters (private node handle).
+SimClockConfig readSimClockConfig(const ros::NodeHandle& private_nh);
+
+/// Owns the clock thread.
+class SimClock
+{
+public:
+  SimClock(ros::NodeHandle private_nh, const SimClockConfig& config, const std::string& log_name);
+  ~SimClock();
+
+private:
+  void run();
+  bool startCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  void publish(double t);
+
+  SimClockConfig config_;
+  std::string log_name_;
+  ros::Publisher clock_pub_;
+  ros::ServiceServer start_srv_;
+  std::atomic<bool> started_;
+  std::atomic<bool> stop_{ false };
+  std::thread thread_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_SIM_SIM_CLOCK_H

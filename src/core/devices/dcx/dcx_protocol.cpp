@@ -1,0 +1,169 @@
+#include "romeo/core/devices/dcx/dcx_protocol.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "romeo/core/devices/nmea/nmea_fields.h"
+
+namespace romeo
+{
+namespace dcx
+{
+namespace
+{
+bool readU32(const std::string& f, std::uint32_t& out)
+{
+  std::int64_t v = 0;
+  if (f.empty() || f[0] == '-' || !nmea::parseInteger(f, v) || v > std::numeric_limits<std::uint32_t>::max())
+    return false;
+  out = static_cast<std::uint32_t>(v);
+  return true;
+}
+
+bool readDouble(const std::string& f, double& out)
+{
+  return nmea::parseDecimal(f, out);
+}
+
+bool readStatus(const std::string& f, std::uint16_t& out)
+{
+  // Exactly four upper-case hex digits, as encodeFeedback prints them.
+  if (f.size() != 4)
+    return false;
+  unsigned v = 0;
+  for (char c : f)
+  {
+    int d = -1;
+    if (c >= '0' && c <= '9')
+      d = c - '0';
+    else if (c >= 'A' && c <= 'F')
+      d = c - 'A' + 10;
+    if (d < 0)
+      return false;
+    v = v * 16 + static_cast<unsigned>(d);
+  }
+  out = static_cast<std::uint16_t>(v);
+  return true;
+}
+
+// Finite and short enough to print: bounds the line length and keeps every printed digit exact.
+bool printable(double v)
+{
+  return std::isfinite(v) && std::fabs(v) < kMaxMagnitude;
+}
+
+DecodeStatus decodeSetpoint(const std::vector<std::string>& f, Setpoint& s)
+{
+  if (f.size() != 5)
+    return DecodeStatus::BadFieldCount;
+  if (f[2] != "C" && f[2] != "A")
+    return DecodeStatus::BadField;
+  s.kind = static_cast<SteeringKind>(f[2][0]);
+  if (!readU32(f[1], s.seq) || !readDouble(f[3], s.speed) || !readDouble(f[4], s.steering))
+    return DecodeStatus::BadField;
+  return DecodeStatus::Decoded;
+}
+
+DecodeStatus decodeFeedback(const std::vector<std::string>& f, Feedback& b)
+{
+  if (f.size() != 9)
+    return DecodeStatus::BadFieldCount;
+  std::int64_t steer = 0;
+  const bool ok = readU32(f[1], b.seq) && readDouble(f[2], b.time) && readDouble(f[3], b.speed) &&
+                  readDouble(f[4], b.steering_angle) && readDouble(f[5], b.curvature) &&
+                  nmea::parseInteger(f[6], b.traction_count) && nmea::parseInteger(f[7], steer) &&
+                  steer >= std::numeric_limits<std::int32_t>::min() &&
+                  steer <= std::numeric_limits<std::int32_t>::max() && readStatus(f[8], b.status);
+  if (!ok)
+    return DecodeStatus::BadField;
+  b.steering_count = static_cast<std::int32_t>(steer);
+  return DecodeStatus::Decoded;
+}
+}  // namespace
+
+std::string encodeSetpoint(const Setpoint& s)
+{
+  if (!printable(s.speed) || !printable(s.steering))
+    return std::string();
+  std::string body = "DCXSP," + std::to_string(s.seq) + "," + static_cast<char>(s.kind) + "," +
+                     nmea::formatFixed(s.speed, 3) + "," + nmea::formatFixed(s.steering, 5);
+  return nmea::frame(body);
+}
+
+std::string encodeFeedback(const Feedback& b)
+{
+  if (!printable(b.time) || !printable(b.speed) || !printable(b.steering_angle) || !printable(b.curvature))
+    return std::string();
+  char status[8];
+  std::snprintf(status, sizeof(status), "%04X", static_cast<unsigned>(b.status));
+  std::string body = "DCXFB," + std::to_string(b.seq) + "," + nmea::formatFixed(b.time, 3) + "," +
+                     nmea::formatFixed(b.speed, 4) + "," + nmea::formatFixed(b.steering_angle, 5) + "," +
+                     nmea::formatFixed(b.curvature, 5) + "," + std::to_string(b.traction_count) + "," +
+                     std::to_string(b.steering_count) + "," + status;
+  return nmea::frame(body);
+}
+
+DecodeStatus decodeBody(const std::string& body, Message& out)
+{
+  const std::vector<std::string> f = nmea::splitFields(body);
+  if (f[0] == "DCXSP")
+  {
+    Setpoint s;
+    const DecodeStatus st = decodeSetpoint(f, s);
+    if (st == DecodeStatus::Decoded)
+      out = s;
+    return st;
+  }
+  if (f[0] == "DCXFB")
+  {
+    Feedback b;
+    const DecodeStatus st = decodeFeedback(f, b);
+    if (st == DecodeStatus::Decoded)
+      out = b;
+    return st;
+  }
+  return DecodeStatus::Ignored;
+}
+
+Parser::Parser() : splitter_(kMaxLineLength)
+{
+}
+
+std::vector<Message> Parser::feed(const char* data, std::size_t size)
+{
+  std::vector<Message> out;
+  bodies_.clear();
+  splitter_.feed(data, size, bodies_);
+  for (const std::string& body : bodies_)
+  {
+    Message m;
+    switch (decodeBody(body, m))
+    {
+      case DecodeStatus::Decoded:
+        ++stats_.decoded;
+        out.push_back(m);
+        break;
+      case DecodeStatus::Ignored:
+        ++stats_.ignored;
+        break;
+      case DecodeStatus::BadFieldCount:
+        ++stats_.bad_field_count;
+        break;
+      case DecodeStatus::BadField:
+        ++stats_.bad_field;
+        break;
+    }
+  }
+  return out;
+}
+
+Stats Parser::stats() const
+{
+  Stats s = stats_;
+  s.lines = splitter_.stats();
+  return s;
+}
+
+}  // namespace dcx
+}  // namespace romeo

@@ -1,0 +1,227 @@
+#include "romeo/core/time/step_barrier.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace romeo
+{
+
+StepBarrier& StepBarrier::instance()
+{
+  static StepBarrier barrier;
+  return barrier;
+}
+
+double StepBarrier::thresholdLocked(const Member& m) const
+{
+  // Producers must have finished the target step; consumers of a group with producers may trail it by
+  // `lag`; consumers of a group without producers wait for nothing and never hold the clock.
+  if (m.role == Role::Producer)
+    return target_t_;
+  const auto g = producers_per_group_.find(m.group);
+  if (g == producers_per_group_.end() || g->second == 0)
+    return -std::numeric_limits<double>::infinity();
+  return target_t_ - target_lag_ - 1e-9;
+}
+
+bool StepBarrier::behindLocked(const Member& m) const
+{
+  if (m.role == Role::Periodic)
+    return !m.outstanding.empty() && m.outstanding.front() < target_t_ - target_lag_ - 1e-9;
+  return m.progress < thresholdLocked(m);
+}
+
+void StepBarrier::recountLocked()
+{
+  pending_ = 0;
+  for (const auto& kv : members_)
+    if (behindLocked(kv.second))
+      ++pending_;
+}
+
+int StepBarrier::joinPeriodic(const std::string& name, const std::string& group, double period,
+                              std::function<void(double)> handler)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int id = next_id_++;
+  Member m{ name, Role::Periodic, group, time_, std::move(handler), 0.0, 0, {} };
+  m.period = period;
+  m.next_k = static_cast<std::int64_t>(std::ceil(time_ / period - 1e-9));
+  members_[id] = std::move(m);
+  recountLocked();
+  return id;
+}
+
+void StepBarrier::finish(int id, double t)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = members_.find(id);
+  if (it == members_.end())
+    return;
+  Member& m = it->second;
+  const bool was_behind = behindLocked(m);
+  while (!m.outstanding.empty() && m.outstanding.front() <= t + 1e-12)
+    m.outstanding.pop_front();
+  if (was_behind && !behindLocked(m) && --pending_ == 0)
+    changed_.notify_all();
+}
+
+void StepBarrier::dispatch(double t)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& kv : members_)
+  {
+    Member& m = kv.second;
+    if (m.role != Role::Periodic)
+      continue;
+    // Times are k * period from the index, so every run hands out exactly the same times.
+    while (static_cast<double>(m.next_k) * m.period <= t + 1e-9)
+    {
+      const double e = static_cast<double>(m.next_k) * m.period;
+      ++m.next_k;
+      m.outstanding.push_back(e);
+      if (m.on_tick)
+        m.on_tick(e);
+    }
+  }
+  recountLocked();
+}
+
+int StepBarrier::join(const std::string& name, Role role, const std::string& group)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  const int id = next_id_++;
+  members_[id] = Member{ name, role, group, time_, nullptr, 0.0, 0, {} };
+  if (role == Role::Producer)
+    ++producers_per_group_[group];
+  recountLocked();
+  return id;
+}
+
+void StepBarrier::leave(int id)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = members_.find(id);
+  if (it == members_.end())
+    return;
+  if (it->second.role == Role::Producer)
+    --producers_per_group_[it->second.group];
+  members_.erase(it);
+  recountLocked();
+  changed_.notify_all();
+}
+
+void StepBarrier::report(int id, double t)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = members_.find(id);
+  if (it == members_.end())
+    return;
+  Member& m = it->second;
+  if (m.role == Role::Periodic || !(t > m.progress))
+    return;
+  const double threshold = thresholdLocked(m);
+  const bool was_behind = m.progress < threshold;
+  m.progress = t;
+  // O(1) per report: only the member that brings the count of laggards to zero wakes the clock.
+  if (was_behind && m.progress >= threshold && --pending_ == 0)
+    changed_.notify_all();
+}
+
+void StepBarrier::setTime(double t)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  time_ = t;
+}
+
+void StepBarrier::start(double t0)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  time_ = t0;
+  for (auto& kv : members_)
+  {
+    Member& m = kv.second;
+    m.progress = std::max(m.progress, t0);
+    if (m.role == Role::Periodic)
+      m.next_k = std::max(m.next_k, static_cast<std::int64_t>(std::ceil(t0 / m.period - 1e-9)));
+  }
+  recountLocked();
+}
+
+double StepBarrier::time() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return time_;
+}
+
+void StepBarrier::setTickHandler(int id, std::function<void(double)> handler)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto it = members_.find(id);
+  if (it != members_.end())
+    it->second.on_tick = std::move(handler);
+}
+
+void StepBarrier::claim()
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  claimed_ = true;
+}
+
+bool StepBarrier::claimed() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return claimed_;
+}
+
+void StepBarrier::tick(double t)
+{
+  // Handlers only enqueue work, so calling them under the lock keeps a member from leaving mid-call.
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& kv : members_)
+    if (kv.second.role == Role::Producer && kv.second.on_tick)
+      kv.second.on_tick(t);
+}
+
+void StepBarrier::setTargetLocked(double t, double lag)
+{
+  if (t != target_t_ || lag != target_lag_)
+  {
+    target_t_ = t;
+    target_lag_ = lag;
+    recountLocked();
+  }
+}
+
+bool StepBarrier::clear(double t, double lag)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  setTargetLocked(t, lag);
+  return pending_ == 0;
+}
+
+bool StepBarrier::waitClear(double t, double lag, double timeout_s)
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  setTargetLocked(t, lag);
+  return changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return pending_ == 0; });
+}
+
+std::string StepBarrier::holder(double t, double lag)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  setTargetLocked(t, lag);
+  for (const auto& kv : members_)
+    if (behindLocked(kv.second))
+      return kv.second.name;
+  return "";
+}
+
+std::size_t StepBarrier::size() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return members_.size();
+}
+
+}  // namespace romeo

@@ -1,0 +1,27 @@
+// romeo/Odometry: dead reckoning from dcx (and gyro), the same on the vehicle and in simulation.
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/odometry_publisher.h"
+
+namespace romeo
+{
+
+class OdometryNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      return std::make_unique<OdometryPublisher>(getNodeHandle(), readOdometryPublisherConfig(getPrivateNodeHandle()),
+                                             RobotFrames::read(getPrivateNodeHandle()), getName());
+    });
+  }
+  std::unique_ptr<OdometryPublisher> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::OdometryNodelet, nodelet::Nodelet)

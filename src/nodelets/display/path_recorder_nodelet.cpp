@@ -1,0 +1,26 @@
+// romeo/PathRecorder: display support, the vehicle's tracks as nav_msgs/Path (see path_recorder.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/display/path_recorder.h"
+
+namespace romeo
+{
+
+class PathRecorderNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      return std::make_unique<PathRecorder>(getNodeHandle(), readPathRecorderConfig(getPrivateNodeHandle()));
+    });
+  }
+  std::unique_ptr<PathRecorder> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::PathRecorderNodelet, nodelet::Nodelet)

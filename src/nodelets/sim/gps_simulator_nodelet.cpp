@@ -1,0 +1,31 @@
+// romeo/GpsSimulator: the simulated GPS receiver (see gps_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/sim/gps_simulator.h"
+#include "romeo/ros/common/urdf_mount.h"
+
+namespace romeo
+{
+
+class GpsSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const GpsSimulatorConfig config = readGpsSimulatorConfig(getPrivateNodeHandle());
+      return std::make_unique<GpsSimulator>(getNodeHandle(), config,
+                                            readMount(getNodeHandle(), "base_link", config.link),
+                                            RobotFrames::read(getPrivateNodeHandle()), getName(),
+                                            readDiagnosticPeriod(getPrivateNodeHandle()));
+    });
+  }
+  std::unique_ptr<GpsSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::GpsSimulatorNodelet, nodelet::Nodelet)

@@ -1,0 +1,31 @@
+// romeo/GyroSimulator: the simulated fibre-optic yaw gyro (see gyro_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/sim/gyro_simulator.h"
+#include "romeo/ros/common/urdf_mount.h"
+
+namespace romeo
+{
+
+class GyroSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const GyroSimulatorConfig config = readGyroSimulatorConfig(getPrivateNodeHandle());
+      return std::make_unique<GyroSimulator>(getNodeHandle(), config,
+                                             readMount(getNodeHandle(), "base_link", config.link),
+                                             RobotFrames::read(getPrivateNodeHandle()), getName(),
+                                             readDiagnosticPeriod(getPrivateNodeHandle()));
+    });
+  }
+  std::unique_ptr<GyroSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::GyroSimulatorNodelet, nodelet::Nodelet)

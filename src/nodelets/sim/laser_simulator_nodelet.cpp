@@ -1,0 +1,32 @@
+// romeo/LaserSimulator: LaserScan on `scan` cast against the manager's shared world (laser_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/core/world/world_cache.h"
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/sim/laser_simulator.h"
+#include "romeo/ros/common/urdf_mount.h"
+
+namespace romeo
+{
+
+class LaserSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const ros::NodeHandle& pnh = getPrivateNodeHandle();
+      const LaserSimConfig config = readLaserSimConfig(pnh);
+      return std::make_unique<LaserSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
+                                              acquireWorld(config.world), readMount(pnh, "base_link", config.link),
+                                              getName(), readDiagnosticPeriod(pnh));
+    });
+  }
+  std::unique_ptr<LaserSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::LaserSimulatorNodelet, nodelet::Nodelet)

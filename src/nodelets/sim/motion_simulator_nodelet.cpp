@@ -1,0 +1,31 @@
+// romeo/MotionSimulator: the original HAM's vehicle model and control thread (see motion_simulator.h).
+#include <memory>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/sim/motion_simulator.h"
+#include "romeo/ros/common/urdf_mount.h"
+
+namespace romeo
+{
+
+class MotionSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const ros::NodeHandle& pnh = getPrivateNodeHandle();
+      int robot_id = 0;
+      readParam(pnh, "robot_id", robot_id);
+      return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(pnh), RobotFrames::read(pnh), getName(),
+                                               robot_id, readBodyBox(pnh, "base_link"), readDiagnosticPeriod(pnh));
+    });
+  }
+  std::unique_ptr<MotionSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::MotionSimulatorNodelet, nodelet::Nodelet)

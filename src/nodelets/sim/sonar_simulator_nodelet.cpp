@@ -1,0 +1,37 @@
+// romeo/SonarSimulator: a ring of sensor_msgs/Range on `sonar/<i>` against the shared world (sonar_simulator.h).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "romeo/core/world/world_cache.h"
+#include "romeo/nodelets/start_component.h"
+#include "romeo/ros/sim/sonar_simulator.h"
+#include "romeo/ros/common/urdf_mount.h"
+
+namespace romeo
+{
+
+class SonarSimulatorNodelet : public nodelet::Nodelet
+{
+  void onInit() override
+  {
+    startComponent(getName(), impl_, [this] {
+      const ros::NodeHandle& pnh = getPrivateNodeHandle();
+      const SonarSimConfig config = readSonarSimConfig(pnh);
+      std::vector<Eigen::Isometry3d> mounts;
+      for (int i = 0; i < config.count; ++i)
+        mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
+      return std::make_unique<SonarSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
+                                              acquireWorld(config.world), std::move(mounts), getName(),
+                                              readDiagnosticPeriod(pnh));
+    });
+  }
+  std::unique_ptr<SonarSimulator> impl_;
+};
+
+}  // namespace romeo
+
+PLUGINLIB_EXPORT_CLASS(romeo::SonarSimulatorNodelet, nodelet::Nodelet)

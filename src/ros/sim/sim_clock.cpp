@@ -1,0 +1,116 @@
+#include "romeo/ros/sim/sim_clock.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <rosgraph_msgs/Clock.h>
+
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/time/step_barrier.h"
+#include "romeo/ros/common/params.h"
+
+namespace romeo
+{
+
+void SimClockConfig::validate() const
+{
+  requireInRange("real_time_factor", real_time_factor, 0.0, 1e6);
+  requireInRange("step", step, 1e-4, 1.0);
+  requirePositive("start_time", start_time);
+  requireNonNegative("lag", lag);
+  requireInRange("clock_period", clock_period, 0.0, 10.0);
+  if (wait_for < 0)
+    throw ConfigError("wait_for", "must be >= 0");
+}
+
+SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
+{
+  SimClockConfig c;
+  readParam(pnh, "real_time_factor", c.real_time_factor);
+  readParam(pnh, "step", c.step);
+  readParam(pnh, "start_time", c.start_time);
+  readParam(pnh, "lag", c.lag);
+  readParam(pnh, "wait_for", c.wait_for);
+  readParam(pnh, "autostart", c.autostart);
+  readParam(pnh, "clock_period", c.clock_period);
+  c.validate();
+  return c;
+}
+
+SimClock::SimClock(ros::NodeHandle pnh, const SimClockConfig& config, const std::string& log_name)
+  : config_(config), log_name_(log_name), started_(config.autostart)
+{
+  // Latched: a node that starts while time is held (or between thinned ticks) learns the time at once.
+  clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+  start_srv_ = pnh.advertiseService("start", &SimClock::startCb, this);
+  thread_ = std::thread(&SimClock::run, this);
+}
+
+SimClock::~SimClock()
+{
+  stop_ = true;
+  if (thread_.joinable())
+    thread_.join();
+}
+
+bool SimClock::startCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  started_ = true;
+  return true;
+}
+
+void SimClock::publish(double t)
+{
+  rosgraph_msgs::Clock::Ptr msg(new rosgraph_msgs::Clock);
+  msg->clock.fromSec(t);
+  clock_pub_.publish(msg);
+}
+
+void SimClock::run()
+{
+  using WallClock = std::chrono::steady_clock;
+  StepBarrier& barrier = StepBarrier::instance();
+  barrier.claim();
+  // Tick k is at start_time + k * step, computed from k (not accumulated) so that stamps are exact.
+  std::int64_t k = 0;
+  auto tickTime = [&](std::int64_t i) { return ros::Time(config_.start_time) + ros::Duration(config_.step * i); };
+  barrier.start(tickTime(0).toSec());
+  publish(tickTime(0).toSec());
+  while (!stop_ && (!started_ || barrier.size() < static_cast<std::size_t>(config_.wait_for)))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  barrier.start(tickTime(0).toSec());  // for the members that joined while time was held
+  ROS_INFO("[%s] simulated time starts at %.3f s, step %.4f s, real_time_factor %g (%zu barrier members)",
+           log_name_.c_str(), config_.start_time, config_.step, config_.real_time_factor, barrier.size());
+  const auto wall_start = WallClock::now();
+  auto last_warn = WallClock::now();
+  // /clock every `every` ticks, counted in simulated time so that the stream replays exactly.
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(config_.clock_period / config_.step));
+  while (!stop_ && ros::ok())
+  {
+    const double t = tickTime(k).toSec();
+    // Lockstep: the tick at t must be fully processed before time moves on.
+    while (!stop_ && !barrier.waitClear(t, config_.lag, 0.1))
+    {
+      if (WallClock::now() - last_warn > std::chrono::seconds(5))
+      {
+        last_warn = WallClock::now();
+        ROS_WARN("[%s] simulated time held at %.3f s by %s", log_name_.c_str(), t, barrier.holder(t, config_.lag).c_str());
+      }
+    }
+    // Every vehicle has completed t: the sensors due at t can take it from the registry now.
+    barrier.dispatch(t);
+    ++k;
+    if (config_.real_time_factor > 0.0)
+      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
+                                                     config_.step * k / config_.real_time_factor)));
+    const double next = tickTime(k).toSec();
+    barrier.setTime(next);
+    // Every node of the graph listens to /clock: with many of them, a message every tick can cost more
+    // than the simulation itself (the steps go to this process's vehicles directly, below).
+    if (k % every == 0)
+      publish(next);
+    barrier.tick(next);
+  }
+}
+
+}  // namespace romeo

@@ -1,0 +1,58 @@
+#include "romeo/ros/sim/truth_feed.h"
+
+#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/time/step_barrier.h"
+#include "romeo/ros/common/queue_call.h"
+
+namespace romeo
+{
+namespace
+{
+std::uint64_t ownerId(const void* p)
+{
+  return reinterpret_cast<std::uint64_t>(p);
+}
+}  // namespace
+
+TruthFeed::TruthFeed(ros::NodeHandle nh, const std::string& name, int robot_id, double period, Callback callback)
+  : robot_id_(robot_id), callback_(std::move(callback)), queue_(nh.getCallbackQueue())
+{
+  truth_sub_ = nh.subscribe("ground_truth", 100, &TruthFeed::truthCb, this, ros::TransportHints().tcpNoDelay());
+  member_ = StepBarrier::instance().joinPeriodic(name, nh.getNamespace(), period, [this](double t) {
+    queueCall(queue_, ownerId(this), [this, t] { scheduled(t); });
+  });
+}
+
+TruthFeed::~TruthFeed()
+{
+  StepBarrier::instance().leave(member_);
+  queue_->removeByID(ownerId(this));
+}
+
+void TruthFeed::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  if (StepBarrier::instance().claimed())
+    return;  // the in-process clock feeds this sensor directly
+  callback_(truthFromOdometry(*msg));
+}
+
+void TruthFeed::scheduled(double t)
+{
+  // The subscription is no longer needed: 100 callbacks a second for nothing, per sensor.
+  if (truth_sub_)
+    truth_sub_.shutdown();
+  BodyState s;
+  if (FleetRegistry::instance().stateAt(robot_id_, t, s))
+  {
+    TruthState truth;
+    truth.stamp = t;
+    truth.time = ros::Time(t);
+    truth.world_from_base = s.world_from_base;
+    truth.linear_velocity_base = Eigen::Vector3d(s.speed, 0.0, 0.0);
+    truth.angular_velocity_base = Eigen::Vector3d(0.0, 0.0, s.yaw_rate);
+    callback_(truth);
+  }
+  StepBarrier::instance().finish(member_, t);
+}
+
+}  // namespace romeo

@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""Rules of the tree that a compiler does not check, as a JUnit result for catkin_test_results.
+
+- core_is_ros_free: no file of the core (include/romeo/core, src/core) includes a ROS header, a
+  generated message, or the ROS layer; the core builds with std, Eigen, OctoMap and GeographicLib.
+- layers_point_down: the ROS layer never includes the nodelets.
+- hardware_needs_no_simulator: the drivers (ros/hw, nodelets/hw) reach no simulation-only header
+  (simulators, emulators, the lockstep barrier, the fleet), directly or through other headers.
+- cites_only_itself: no file cites a document outside the repository.
+
+Usage: check_tree.py [--root DIR] [--junit FILE]; exits 1 if a rule is broken, naming file and line.
+"""
+import argparse
+import os
+import re
+import sys
+import time
+from xml.sax.saxutils import escape, quoteattr
+
+# Include prefixes of ROS 1 packages (and of what catkin generates for our messages).
+ROS_PREFIXES = ('ros/', 'nodelet/', 'pluginlib/', 'tf2_ros/', 'tf2_msgs/', 'tf2_geometry_msgs/',
+                'tf2_eigen/', 'tf/', 'sensor_msgs/', 'geometry_msgs/', 'nav_msgs/', 'std_msgs/',
+                'std_srvs/', 'rosgraph_msgs/', 'visualization_msgs/', 'diagnostic_msgs/',
+                'diagnostic_updater/', 'urdf/', 'rosbag/', 'topic_tools/', 'message_filters/',
+                'xmlrpcpp/', 'XmlRpc', 'roscpp/', 'rostest/', 'romeo/ros/', 'romeo/nodelets/')
+# Generated message headers: romeo/DriveCommand.h, romeo/DcxState.h, ... (CamelCase at the top level).
+GENERATED = re.compile(r'^romeo/[A-Z][A-Za-z0-9]*\.h$')
+INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
+SKIP_DIRS = {'.git', '.ws', '__pycache__'}
+TEXT_EXT = ('.h', '.hpp', '.cpp', '.cc', '.c', '.py', '.md', '.yaml', '.yml', '.launch', '.test', '.xml',
+            '.txt', '.cmake', '.urdf', '.rviz', '.msg', '.srv', '.sh', '')
+
+
+def files_under(root, *parts):
+    for part in parts:
+        base = os.path.join(root, part)
+        for d, dirs, names in os.walk(base):
+            dirs[:] = [x for x in dirs if x not in SKIP_DIRS]
+            for n in sorted(names):
+                yield os.path.join(d, n)
+
+
+def includes(path):
+    with open(path, encoding='utf-8', errors='replace') as f:
+        for no, line in enumerate(f, 1):
+            m = INCLUDE.match(line)
+            if m:
+                yield no, m.group(1)
+
+
+def rel(root, path):
+    return os.path.relpath(path, root)
+
+
+def core_is_ros_free(root):
+    bad = []
+    for p in files_under(root, 'include/romeo/core', 'src/core'):
+        for no, inc in includes(p):
+            if inc.startswith(ROS_PREFIXES) or GENERATED.match(inc):
+                bad.append('%s:%d includes <%s>' % (rel(root, p), no, inc))
+    return bad
+
+
+def layers_point_down(root):
+    bad = []
+    for p in files_under(root, 'include/romeo/ros', 'src/ros'):
+        for no, inc in includes(p):
+            if inc.startswith('romeo/nodelets/'):
+                bad.append('%s:%d includes <%s>' % (rel(root, p), no, inc))
+    return bad
+
+
+def include_closure(root, path, seen=None):
+    """Every repository header `path` reaches through #include "romeo/..." (transitively)."""
+    seen = set() if seen is None else seen
+    for _, inc in includes(path):
+        header = os.path.join(root, 'include', inc)
+        if inc.startswith('romeo/') and inc not in seen and os.path.isfile(header):
+            seen.add(inc)
+            include_closure(root, header, seen)
+    return seen
+
+
+# What only the simulation has: its components, the device emulators, the lockstep and the fleet.
+SIMULATION_ONLY = ('romeo/ros/sim/', 'romeo/ros/emu/', 'romeo/core/time/step_barrier.h', 'romeo/core/fleet/',
+                   'romeo/ros/common/barrier_member.h')
+
+
+def hardware_needs_no_simulator(root):
+    """The hardware drivers (ros/hw, nodelets/hw) reach no simulation-only header, even through others."""
+    bad = []
+    for p in files_under(root, 'include/romeo/ros/hw', 'src/ros/hw', 'src/nodelets/hw'):
+        for inc in sorted(include_closure(root, p)):
+            if inc.startswith(SIMULATION_ONLY):
+                bad.append('%s reaches <%s>' % (rel(root, p), inc))
+    if not list(files_under(root, 'src/ros/hw')):
+        bad.append('src/ros/hw: no driver found (the rule would pass on nothing)')
+    return bad
+
+
+def cites_only_itself(root):
+    pattern = re.compile(r'REFERENCE\.md|\.\./shared/|/work/shared')
+    me = os.path.abspath(__file__)
+    bad = []
+    for p in files_under(root, '.'):
+        if os.path.abspath(p) == me or not p.endswith(TEXT_EXT) or os.path.basename(p) == 'rviz.png':
+            continue
+        try:
+            with open(p, encoding='utf-8') as f:
+                for no, line in enumerate(f, 1):
+                    if pattern.search(line):
+                        bad.append('%s:%d cites an outside document: %s' % (rel(root, p), no, line.strip()[:100]))
+        except UnicodeDecodeError:
+            continue
+    return bad
+
+
+RULES = [core_is_ros_free, layers_point_down, hardware_needs_no_simulator, cites_only_itself]
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--root', default=os.path.normpath(os.path.join(here, '..', '..')))
+    ap.add_argument('--junit')
+    args = ap.parse_args()
+    results = []
+    for rule in RULES:
+        t0 = time.monotonic()
+        bad = rule(args.root)
+        results.append((rule.__name__, bad, time.monotonic() - t0))
+        print('%s: %s' % (rule.__name__, 'ok' if not bad else 'BROKEN'))
+        for b in bad:
+            print('  ' + b)
+    failures = sum(1 for _, bad, _ in results if bad)
+    if args.junit:
+        os.makedirs(os.path.dirname(os.path.abspath(args.junit)), exist_ok=True)
+        with open(args.junit, 'w') as f:
+            f.write('<?xml version="1.0" encoding="utf-8"?>\n<testsuite name="romeo.tree" tests="%d" errors="0" '
+                    'failures="%d">\n' % (len(results), failures))
+            for name, bad, secs in results:
+                body = '' if not bad else '<failure message=%s>%s</failure>' % (
+                    quoteattr('%d violation(s)' % len(bad)), escape('\n'.join(bad)))
+                f.write('  <testcase classname="romeo.tree" name="%s" time="%.3f">%s</testcase>\n' % (name, secs, body))
+            f.write('</testsuite>\n')
+    return 1 if failures else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
