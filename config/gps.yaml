@@ -1,5 +1,5 @@
 # romeo/GpsSimulator parameters (private namespace of the nodelet). The profiles' sigma/tau table is in
-# README.md (include/romeo/core/gnss_profile.h); datum, rate and latency defaults: docs/reference.md.
+# docs/parameters.md (include/romeo/core/gnss_profile.h); datum, rate and latency defaults: docs/reference.md.
 # `seed` and `robot_id` come from the launch file: noise stream = deriveSeed(deriveSeed(seed, robot_id), 1).
 link: gps_link                   # URDF link of the antenna: where it sits on the vehicle; frame id <ns>/gps_link
 profile: dgps                    # standalone | sbas | dgps | rtk: error figures and the fix type reported

@@ -1,7 +1,7 @@
 // geometry_msgs/Twist commands (`cmd_vel`), ROS-free: the rule that turns a body velocity, as move_base,
-// teb_local_planner, rqt_robot_steering or teleop_twist_keyboard publish it, into the seed's drive
+// teb_local_planner, rqt_robot_steering or teleop_twist_keyboard publish it, into the original HAM's drive
 // reference (speed v in m/s, curvature gamma in 1/m). The result then goes through the same
-// CommandGuard as a DriveCommand (limits, watchdog). README, "Use it with your stack", states the rule.
+// CommandGuard as a DriveCommand (limits, watchdog). docs/topics.md, "Commands: cmd and cmd_vel", states the rule.
 #ifndef ROMEO_CORE_TWIST_COMMAND_H
 #define ROMEO_CORE_TWIST_COMMAND_H
 

@@ -30,7 +30,7 @@
 namespace romeo
 {
 
-/// Everything the driver is configured with (see README, "Hardware drivers").
+/// Everything the driver is configured with (see docs/protocols.md §8, "Drivers").
 struct DcxDriverConfig
 {
   SerialSessionConfig serial;  ///< port, baud (115200)

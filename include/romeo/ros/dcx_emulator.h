@@ -22,7 +22,7 @@
 namespace romeo
 {
 
-/// Everything the emulator is configured with (see README, "Emulators").
+/// Everything the emulator is configured with (see docs/protocols.md §8, "Emulators").
 struct DcxEmulatorConfig
 {
   MotionConfig motion;      ///< limits and cmd_timeout (config/vehicle.yaml), as the simulator's

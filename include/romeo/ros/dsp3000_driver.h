@@ -22,7 +22,7 @@
 namespace romeo
 {
 
-/// Everything the driver is configured with (see README, "Hardware drivers").
+/// Everything the driver is configured with (see docs/protocols.md §8, "Drivers").
 struct Dsp3000DriverConfig
 {
   SerialSessionConfig serial;       ///< port, baud (38400)

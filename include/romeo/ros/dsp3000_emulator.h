@@ -21,7 +21,7 @@
 namespace romeo
 {
 
-/// Everything the emulator is configured with (see README, "Emulators").
+/// Everything the emulator is configured with (see docs/protocols.md §8, "Emulators").
 struct Dsp3000EmulatorConfig
 {
   GyroSimulatorConfig gyro;  ///< the gyro model, as the simulator's (config/gyro.yaml)

@@ -23,7 +23,7 @@
 namespace romeo
 {
 
-/// Everything the driver is configured with (see README, "Hardware drivers").
+/// Everything the driver is configured with (see docs/protocols.md §8, "Drivers").
 struct NmeaGpsDriverConfig
 {
   SerialSessionConfig serial;        ///< port, baud (default 38400: four sentences at 5 Hz need > 9600)

@@ -20,7 +20,7 @@
 namespace romeo
 {
 
-/// Everything the emulator is configured with (see README, "Emulators").
+/// Everything the emulator is configured with (see docs/protocols.md §8, "Emulators").
 struct NmeaGpsEmulatorConfig
 {
   GpsSimulatorConfig gps;   ///< the GNSS model, as the simulator's (config/gps.yaml)

@@ -23,7 +23,7 @@
 namespace romeo
 {
 
-/// Everything the driver is configured with (see README, "Hardware drivers").
+/// Everything the driver is configured with (see docs/protocols.md §8, "Drivers").
 struct SickLmsDriverConfig
 {
   SerialSessionConfig serial;      ///< port, baud (the working rate, default 38400)

@@ -31,7 +31,7 @@
 namespace romeo
 {
 
-/// Everything the emulator is configured with (see README, "Emulators").
+/// Everything the emulator is configured with (see docs/protocols.md §8, "Emulators").
 struct SickLmsEmulatorConfig
 {
   LaserSimConfig laser;     ///< rate, noise, range and world as the simulator's (config/laser.yaml);

@@ -20,7 +20,7 @@
 namespace romeo
 {
 
-/// Everything the driver is configured with (see README, "Hardware drivers").
+/// Everything the driver is configured with (see docs/protocols.md §8, "Drivers").
 struct SonarDriverConfig
 {
   SerialSessionConfig serial;          ///< port, baud (38400)

@@ -19,7 +19,7 @@
 namespace romeo
 {
 
-/// Everything the emulator is configured with (see README, "Emulators").
+/// Everything the emulator is configured with (see docs/protocols.md §8, "Emulators").
 struct SonarEmulatorConfig
 {
   SonarSimConfig sonar;     ///< the ring model, as the simulator's (config/sonar.yaml)
