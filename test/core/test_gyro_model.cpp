@@ -104,18 +104,32 @@ TEST(GyroModel, BiasInstabilityFloor)
 
 TEST(GyroModel, WhiteNoiseSwitchLeavesTheBiasSequenceAlone)
 {
+  // The bias is read sample for sample (one sample per 0.02 s call) with the white noise on and off:
+  // the two sequences must be the same numbers, not merely alike in σ. A bias drawn from the white
+  // noise's stream, or from one stream shared by both, is a different sequence after the first step.
   GyroConfig on;
   on.seed = 9;
   GyroConfig off = on;
   off.arw_deg_rt_h = 0.0;
-  const std::vector<double> a = stationary(on, 200.0);
-  const std::vector<double> b = stationary(off, 200.0);
-  ASSERT_EQ(a.size(), b.size());
-  std::vector<double> d(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i)
-    d[i] = a[i] - b[i];
-  // 10 000 samples: σ standard error 0.7 %.
-  EXPECT_NEAR(sampleStdDev(d) / GyroModel(on).whiteSigma(), 1.0, 0.03);
+  GyroModel m_on(on), m_off(off);
+  const double fixed = m_off.turnOnBias() + m_off.earthRate();
+  std::vector<double> white;
+  for (int k = 0; k < 10000; ++k)  // 200 s at 50 Hz
+  {
+    const double t = 0.02 * k;
+    const std::vector<GyroSample> a = m_on.update(t, 0.0), b = m_off.update(t, 0.0);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    ASSERT_EQ(m_on.bias(), m_off.bias()) << "sample " << k << ": the bias sequence changed with the white noise";
+    // White noise off, the output is the reported bias plus the fixed terms: the bias compared above
+    // is the one in the rate.
+    ASSERT_NEAR(b[0].rate_z - m_off.bias(), fixed, 1e-15) << "sample " << k;
+    white.push_back(a[0].rate_z - b[0].rate_z);
+  }
+  // And it moves: 200 s = 2 τ_c of a σ_GM ≈ 7.9e-6 rad/s process.
+  EXPECT_GT(std::fabs(m_on.bias() - GyroModel(on).bias()), 1e-9);
+  // What is left between the runs is the white noise alone: σ N/√dt (10 000 samples, SE 0.7 %).
+  EXPECT_NEAR(sampleStdDev(white) / m_on.whiteSigma(), 1.0, 0.03);
 }
 
 TEST(GyroModel, ScaleFactorAndSaturationAreExact)
