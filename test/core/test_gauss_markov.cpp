@@ -1,8 +1,14 @@
 // Gauss-Markov process: the exact discretisation keeps σ and the lag-τ autocorrelation right at any
-// sample rate. Statistics: over a run of L = 10 000·τ, for dt ≪ τ, the sample σ has a relative
-// standard error √(τ / 2L) ≈ 0.7 % and the lag-τ autocorrelation a standard error
-// √((1 − 3e⁻²)·τ / L) ≈ 0.008 (Bartlett's formula for an AR(1)), so the 5 % and 0.05 tolerances
-// are more than 6σ away: the test does not flake, yet a rate-dependent discretisation fails it.
+// sample rate. Two checks, each failing a rate-dependent discretisation such as forward Euler
+// (b ← (1 − dt/τ)·b + σ·√(2dt/τ)·n):
+// - one step is the exact solution, to rounding: φ = e^{−dt/τ} (σ = 0) and the drive
+//   σ·√(1 − e^{−2dt/τ}) times the engine's next normal, at 5 Hz and 50 Hz (τ = 2 s). Euler is off by
+//   0.5 % (φ) and 5 % (drive) at 5 Hz, 0.005 % and 0.5 % at 50 Hz: far beyond 1e-12.
+// - statistically at 5 Hz (dt = τ/10), where Euler's stationary σ is 2.6 % high and its lag-τ
+//   autocorrelation 0.9¹⁰ = 0.349 instead of e⁻¹ = 0.368: over L = 400 000·τ (4·10⁶ samples) the
+//   sample σ has a relative standard error √((1 + φ²)/(1 − φ²)/(2N)) ≈ 0.11 % and ρ(τ) one of
+//   ≈ 0.0012 (Bartlett's formula for an AR(1)), so the 1 % and 0.006 tolerances are ≥ 5 standard
+//   errors from the exact values and ≥ 10 from Euler's.
 #include "romeo/core/allan.h"
 #include "romeo/core/config_check.h"
 #include "romeo/core/gauss_markov.h"
@@ -23,12 +29,13 @@ constexpr double kSigma = 0.5;  // m, the DGPS profile's GM σ
 constexpr double kTau = 2.0;    // s; short so that 10 000·τ is cheap
 constexpr double kRunLength = 10000.0 * kTau;
 
-std::vector<double> run(double rate_hz, std::uint64_t seed, GaussMarkovStart start = GaussMarkovStart::kSteadyState)
+std::vector<double> run(double rate_hz, std::uint64_t seed, GaussMarkovStart start = GaussMarkovStart::kSteadyState,
+                        double length = kRunLength)
 {
   Rng rng(seed);
   GaussMarkov gm(kSigma, kTau, start, rng);
   const double dt = 1.0 / rate_hz;
-  const auto n = static_cast<std::size_t>(kRunLength * rate_hz);
+  const auto n = static_cast<std::size_t>(length * rate_hz);
   std::vector<double> out;
   out.reserve(n);
   for (std::size_t i = 0; i < n; ++i)
@@ -40,24 +47,60 @@ class GaussMarkovRate : public ::testing::TestWithParam<double>
 {
 };
 
-TEST_P(GaussMarkovRate, SigmaAndLagTauAutocorrelationAreExact)
+TEST_P(GaussMarkovRate, OneStepIsTheExactSolution)
 {
-  const double rate = GetParam();
-  const std::vector<double> b = run(rate, 42);
+  const double dt = 1.0 / GetParam();
+  // Decay: σ = 0, b = 1, one step gives φ.
+  Rng rng(3);
+  GaussMarkov decay(0.0, kTau);
+  decay.set(1.0);
+  EXPECT_NEAR(decay.step(dt, rng), std::exp(-dt / kTau), 1e-15) << "phi at dt " << dt;
+  // Drive: b = 0, one step gives σ·√(1 − e^{−2dt/τ})·n with n the engine's next normal.
+  const double drive = kSigma * std::sqrt(1.0 - std::exp(-2.0 * dt / kTau));
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+  {
+    Rng a(seed), b(seed);
+    GaussMarkov gm(kSigma, kTau);
+    const double n = standardNormal(b);
+    EXPECT_NEAR(gm.step(dt, a), drive * n, 1e-12 * drive * (1.0 + std::fabs(n))) << "seed " << seed;
+    // And both together from a non-zero start: φ·b + drive·n.
+    gm.set(0.3);
+    const double n2 = standardNormal(b);
+    EXPECT_NEAR(gm.step(dt, a), std::exp(-dt / kTau) * 0.3 + drive * n2, 1e-12) << "seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(FiveAndFiftyHz, GaussMarkovRate, ::testing::Values(5.0, 50.0));
+
+TEST(GaussMarkov, SigmaAndLagTauAutocorrelationAreExactAtFiveHz)
+{
+  const double rate = 5.0;
+  const double length = 400000.0 * kTau;
+  const std::vector<double> b = run(rate, 42, GaussMarkovStart::kSteadyState, length);
   const auto lag = static_cast<std::size_t>(std::lround(kTau * rate));
   const double sigma = sampleStdDev(b);
   const double rho = sampleAutocorrelation(b, lag);
-  std::cout << "[gauss_markov] rate " << rate << " Hz, N = " << b.size() << " samples (" << kRunLength / kTau
+  std::cout << "[gauss_markov] rate " << rate << " Hz, N = " << b.size() << " samples (" << length / kTau
             << " tau): sigma " << sigma << " (configured " << kSigma << ", " << 100.0 * (sigma / kSigma - 1.0)
             << " %), rho(tau) " << rho << " (e^-1 = " << std::exp(-1.0) << ", diff " << rho - std::exp(-1.0)
             << ")\n";
   RecordProperty("sigma", std::to_string(sigma));
   RecordProperty("rho_tau", std::to_string(rho));
+  EXPECT_NEAR(sigma / kSigma, 1.0, 0.01);
+  EXPECT_NEAR(rho, std::exp(-1.0), 0.006);
+}
+
+TEST(GaussMarkov, SigmaAndLagTauAutocorrelationAtFiftyHz)
+{
+  // dt ≪ τ: the statistics of L = 10 000·τ (σ SE 0.7 %, ρ SE 0.008), 5 % and 0.05 as before. The
+  // discretisation at this rate is pinned by OneStepIsTheExactSolution.
+  const std::vector<double> b = run(50.0, 42);
+  const double sigma = sampleStdDev(b);
+  const double rho = sampleAutocorrelation(b, 100);
+  std::cout << "[gauss_markov] rate 50 Hz, N = " << b.size() << ": sigma " << sigma << ", rho(tau) " << rho << "\n";
   EXPECT_NEAR(sigma / kSigma, 1.0, 0.05);
   EXPECT_NEAR(rho, std::exp(-1.0), 0.05);
 }
-
-INSTANTIATE_TEST_SUITE_P(FiveAndFiftyHz, GaussMarkovRate, ::testing::Values(5.0, 50.0));
 
 TEST(GaussMarkov, VariableStepKeepsSigma)
 {
