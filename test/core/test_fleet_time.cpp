@@ -1,5 +1,6 @@
 // The lockstep barrier, the fleet registry, scripted commands and fleet validation.
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "romeo/core/config_check.h"
 #include "romeo/core/fleet_config.h"
 #include "romeo/core/fleet_registry.h"
+#include "romeo/core/sonar_ring.h"
 #include "romeo/core/step_barrier.h"
 
 namespace romeo
@@ -94,32 +96,164 @@ TEST_F(StepBarrierTest, TicksReachOnlyProducers)
   EXPECT_EQ(consumed, 0);
 }
 
+// A planar pose and the exact circular arc (or line) it moves along at speed v (m/s) and yaw rate w
+// (rad/s) for dt (s): written here from the closed form, independently of extrapolate().
+struct Planar
+{
+  double x, y, yaw;
+};
+
+Planar arc(const Planar& p, double v, double w, double dt)
+{
+  if (w == 0.0)
+    return Planar{ p.x + v * dt * std::cos(p.yaw), p.y + v * dt * std::sin(p.yaw), p.yaw };
+  const double r = v / w, yaw = p.yaw + w * dt;
+  return Planar{ p.x + r * (std::sin(yaw) - std::sin(p.yaw)), p.y - r * (std::cos(yaw) - std::cos(p.yaw)), yaw };
+}
+
+Eigen::Isometry3d isometry(const Planar& p)
+{
+  return Eigen::Translation3d(p.x, p.y, 0.0) * Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ());
+}
+
+double yawOf(const Eigen::Isometry3d& t)
+{
+  return std::atan2(t.linear()(1, 0), t.linear()(0, 0));
+}
+
 TEST(FleetRegistry, OthersAtTheTimeOfTheCastStrictlyFromThePast)
 {
+  // Robot 2 drives a curve while it speeds up (2 -> 3 m/s) and reverses its turn (0.4 -> -0.4 rad/s),
+  // posting every 0.01 s. Its truth over step k follows the command of step k, so the state posted at
+  // t_k is NOT the previous state extrapolated: "the newest state (at or before t)", "the latest
+  // strictly before t, not moved" and "the latest strictly before t, moved along its arc" give three
+  // different poses, millimetres and milliradians apart.
   FleetRegistry& r = FleetRegistry::instance();
   const int a = r.add(1, Eigen::Vector3d(-0.4, -0.7, 0.0), Eigen::Vector3d(2.2, 0.7, 2.0));
   const int b = r.add(2, Eigen::Vector3d(-0.4, -0.7, 0.0), Eigen::Vector3d(2.2, 0.7, 2.0));
-  BodyState s;
-  s.speed = 2.0;
+  std::vector<BodyState> posted;
+  Planar p{ 3.0, 10.0, 0.6 };
+  auto speed = [](double t) { return 2.0 + 10.0 * t; };
+  auto yaw_rate = [](double t) { return 0.4 - 8.0 * t; };
+  std::vector<Planar> poses;
   for (int k = 0; k <= 10; ++k)
   {
-    s.t = 0.01 * k;
-    s.world_from_base = Eigen::Translation3d(2.0 * s.t, 10.0, 0.0) * Eigen::Quaterniond::Identity();
-    r.post(b, s);
+    const double t = 0.01 * k;
+    if (k > 0)
+      p = arc(p, speed(t), yaw_rate(t), 0.01);
+    BodyState s;
+    s.t = t;
+    s.speed = speed(t);
+    s.yaw_rate = yaw_rate(t);
+    s.world_from_base = isometry(p);
+    posted.push_back(s);
+    poses.push_back(p);
   }
-  // At t = 0.1 robot 1 sees robot 2 from its state at 0.09 moved on to 0.1: exactly where it is at 0.1.
-  const std::vector<PlacedBox> seen = r.bodiesAt(0.1, 1, Eigen::Vector3d::Zero(), 30.0);
-  ASSERT_EQ(seen.size(), 1u);
-  EXPECT_NEAR(seen[0].world_from_body.translation().x(), 0.2, 1e-12);
-  EXPECT_EQ(seen[0].owner, 2);
+  auto expectPlaced = [](const PlacedBox& box, const Planar& want, const char* what) {
+    EXPECT_NEAR(box.world_from_body.translation().x(), want.x, 1e-9) << what;
+    EXPECT_NEAR(box.world_from_body.translation().y(), want.y, 1e-9) << what;
+    EXPECT_NEAR(yawOf(box.world_from_body), want.yaw, 1e-9) << what;
+  };
+  // What robot 1 must see at t = 0.1 and at t = 0.095: robot 2's state at 0.09, moved on along its arc.
+  const Planar at_010 = arc(poses[9], speed(0.09), yaw_rate(0.09), 0.01);
+  const Planar at_0095 = arc(poses[9], speed(0.09), yaw_rate(0.09), 0.005);
+  // The three rules really differ here (otherwise the test could not tell them apart).
+  ASSERT_GT(std::hypot(at_010.x - poses[10].x, at_010.y - poses[10].y), 5e-4);
+  ASSERT_GT(std::fabs(at_010.yaw - poses[10].yaw), 5e-4);
+  ASSERT_GT(std::hypot(at_010.x - poses[9].x, at_010.y - poses[9].y), 0.02);
+
+  // Robot 2 has posted up to 0.09: robot 1 casts at 0.1 (robot 2 has not stepped 0.1 yet).
+  for (int k = 0; k <= 9; ++k)
+    r.post(b, posted[k]);
+  std::vector<PlacedBox> before = r.bodiesAt(0.1, 1, Eigen::Vector3d::Zero(), 30.0);
+  ASSERT_EQ(before.size(), 1u);
+  EXPECT_EQ(before[0].owner, 2);
+  expectPlaced(before[0], at_010, "t = 0.1, robot 2 posted up to 0.09");
+  // Robot 2 steps 0.1 (and 0.1 is all it posted since): robot 1's cast at 0.1 must not change, so it
+  // does not depend on which vehicle stepped first.
+  r.post(b, posted[10]);
+  std::vector<PlacedBox> after = r.bodiesAt(0.1, 1, Eigen::Vector3d::Zero(), 30.0);
+  ASSERT_EQ(after.size(), 1u);
+  expectPlaced(after[0], at_010, "t = 0.1, robot 2 posted up to 0.1");
+  EXPECT_TRUE(after[0].world_from_body.isApprox(before[0].world_from_body, 1e-15));
+  // Between posts, with a newer post present: still from 0.09.
+  const std::vector<PlacedBox> mid = r.bodiesAt(0.095, 1, Eigen::Vector3d::Zero(), 30.0);
+  ASSERT_EQ(mid.size(), 1u);
+  expectPlaced(mid[0], at_0095, "t = 0.095");
+  // Past the newest post: the newest state (0.1), moved on.
+  const std::vector<PlacedBox> ahead = r.bodiesAt(0.12, 1, Eigen::Vector3d::Zero(), 30.0);
+  ASSERT_EQ(ahead.size(), 1u);
+  expectPlaced(ahead[0], arc(poses[10], speed(0.1), yaw_rate(0.1), 0.02), "t = 0.12");
+
   EXPECT_TRUE(r.bodiesAt(0.1, 2, Eigen::Vector3d::Zero(), 30.0).empty());  // no self-hits, robot 1 never posted
   EXPECT_TRUE(r.bodiesAt(0.1, 1, Eigen::Vector3d(100, 0, 0), 30.0).empty());  // culled by distance
+  // The vehicle's own state (stateAt) is at or before t: at a posted time, exactly that post.
   BodyState at;
   ASSERT_TRUE(r.stateAt(2, 0.05, at));
-  EXPECT_NEAR(at.world_from_base.translation().x(), 0.1, 1e-12);
+  EXPECT_NEAR(at.world_from_base.translation().x(), poses[5].x, 1e-12);
+  EXPECT_NEAR(at.world_from_base.translation().y(), poses[5].y, 1e-12);
+  ASSERT_TRUE(r.stateAt(2, 0.055, at));
+  EXPECT_NEAR(at.world_from_base.translation().x(), arc(poses[5], speed(0.05), yaw_rate(0.05), 0.005).x, 1e-9);
   EXPECT_FALSE(r.stateAt(7, 0.05, at));
   r.remove(a);
   r.remove(b);
+}
+
+TEST(FleetRegistry, SonarConesSeeTheOtherVehiclesBodiesNotTheirOwn)
+{
+  // Robot 1 at the origin facing +x, robot 2 ahead of it facing +x (its rear face at x = 6 - 0.4) and
+  // robot 3 to its left facing -x (its side at y = 4 - 0.7). Bodies only, no world: every echo is a
+  // vehicle. Noise off.
+  FleetRegistry& r = FleetRegistry::instance();
+  const Eigen::Vector3d lo(-0.4, -0.7, 0.0), hi(2.2, 0.7, 2.0);
+  const int h1 = r.add(1, lo, hi), h2 = r.add(2, lo, hi), h3 = r.add(3, lo, hi);
+  auto post = [&](int h, double x, double y, double yaw) {
+    BodyState s;
+    s.t = 0.0;
+    s.world_from_base = isometry(Planar{ x, y, yaw });
+    r.post(h, s);
+  };
+  post(h1, 0.0, 0.0, 0.0);
+  post(h2, 6.0, 0.0, 0.0);
+  // Robot 3 faces -x at y = 4: its body spans world y in [4 - 0.7, 4 + 0.7], x in [1 - 2.2, 1 + 0.4].
+  post(h3, 1.0, 4.0, M_PI);
+  SonarConfig c;
+  c.noise_base = 0.0;
+  c.noise_fraction = 0.0;
+  const auto mount = [](double x, double y, double z, double yaw) { return isometry(Planar{ x, y, yaw }) *
+                                                                          Eigen::Translation3d(0.0, 0.0, z); };
+  // Sonars: front (x = 2.1, inside robot 1's own box), left (y = 0.65), right, rear.
+  SonarRing ring(c, { mount(2.1, 0.0, 0.45, 0.0), mount(0.5, 0.65, 0.45, M_PI / 2), mount(0.5, -0.65, 0.45, -M_PI / 2),
+                      mount(-0.35, 0.0, 0.45, M_PI) },
+                 1);
+  // As the sonar truth model builds its scene: the others at the time of the cast, never this one.
+  const Eigen::Isometry3d pose = isometry(Planar{ 0.0, 0.0, 0.0 });
+  const CastScene scene(nullptr, r.bodiesAt(0.01, 1, pose.translation(), c.range_max + 3.0));
+  ASSERT_EQ(scene.bodies().size(), 2u);
+  std::vector<float> ranges;
+  ring.fire(scene, pose, 0, ranges, 1);
+  ASSERT_EQ(ranges.size(), 4u);
+  EXPECT_NEAR(ranges[0], (6.0 - 0.4) - 2.1, 1e-5);   // robot 2's rear face, square on
+  EXPECT_NEAR(ranges[1], (4.0 - 0.7) - 0.65, 1e-5);  // robot 3's side
+  EXPECT_EQ(ranges[2], std::numeric_limits<float>::infinity());  // nothing on the right
+  EXPECT_EQ(ranges[3], std::numeric_limits<float>::infinity());  // nothing behind
+  // With its own body in the scene too, the ring skips it (the front sonar sits inside it).
+  std::vector<float> with_own;
+  const CastScene all(nullptr, r.bodiesAt(0.01, -1, pose.translation(), c.range_max + 3.0));
+  ASSERT_EQ(all.bodies().size(), 3u);
+  ring.fire(all, pose, 0, with_own, 1);
+  EXPECT_EQ(with_own, ranges);
+  // Robot 2 moves out of range (6 m sonars): its echo goes, robot 3's stays.
+  BodyState far;
+  far.t = 0.005;
+  far.world_from_base = isometry(Planar{ 9.0, 0.0, 0.0 });
+  r.post(h2, far);
+  ring.fire(CastScene(nullptr, r.bodiesAt(0.01, 1, pose.translation(), c.range_max + 3.0)), pose, 1, ranges, 1);
+  EXPECT_EQ(ranges[0], std::numeric_limits<float>::infinity());
+  EXPECT_NEAR(ranges[1], (4.0 - 0.7) - 0.65, 1e-5);
+  r.remove(h1);
+  r.remove(h2);
+  r.remove(h3);
 }
 
 TEST(FleetRegistry, ExtrapolationFollowsTheArc)
