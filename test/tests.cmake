@@ -9,6 +9,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_fleet_time.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
+  test/core/test_log_throttle.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_step_grid.cpp
   test/core/test_twist_command.cpp
@@ -148,7 +149,8 @@ endforeach()
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
-                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_fleet_sonar.cpp)
+                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_fleet_sonar.cpp
+                 test/ros/test_session_logger.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
 
