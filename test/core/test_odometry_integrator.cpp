@@ -1,5 +1,6 @@
 // Dead reckoning against the model's truth, from the motor controller alone and with a gyro.
 #include <cmath>
+#include <cstdio>
 #include <deque>
 
 #include <gtest/gtest.h>
@@ -218,6 +219,53 @@ TEST_F(OdometryIntegratorTest, CovarianceStartsAtZeroAndGrowsWithDistance)
   odo.addDcx(5.1, 0.0, 0.1);
   odo.addDcx(5.2, 0.0, 0.1);
   EXPECT_NEAR(odo.estimate().covariance.trace(), last_trace, 1e-12);
+}
+
+// The covariance magnitudes against the noise model of OdometryConfig, in closed form on a straight run
+// along odom x (N motor-controller steps of ds = v·dt, curvature 0). Per step the path length has
+// σ = distance_noise·ds and the heading a variance q (heading_noise²·ds from curvature,
+// gyro_noise_density²·dt from the gyro), independent; the linearised propagation then gives
+//   P_xx = N·(distance_noise·ds)²        P_θθ = N·q        P_yθ = ds·q·N²/2
+//   P_yy = ds²·q·Σ_{n<N} (n + ½)² = ds²·q·(N³/3 − N/12)   (h²D³/3 for the random walk, less h²D·ds²/12)
+//   P_xy = P_xθ = 0.
+// Note P_xx = distance_noise²·D·ds: it depends on the dcx period, unlike the heading terms.
+// Non-default figures, so a term that ignores its parameter fails.
+TEST_F(OdometryIntegratorTest, CovarianceMagnitudesFollowTheNoiseModel)
+{
+  OdometryConfig c;
+  c.distance_noise = 0.03;
+  c.heading_noise = 0.02;
+  c.gyro_noise_density = 4e-4;
+  const double v = 2.0, dt = 0.05, ds = v * dt;
+  const int n = 200;  // 20 m, 10 s
+  for (bool gyro : { false, true })
+  {
+    SCOPED_TRACE(gyro ? "heading from the gyro" : "heading from curvature");
+    OdometryIntegrator odo(c);
+    int g = 0;  // gyro at 100 Hz, rate 0, a little ahead of each dcx sample
+    for (int k = 0; k <= n; ++k)
+    {
+      for (; gyro && 0.01 * g <= dt * k + 0.021; ++g)
+        odo.addGyro(0.01 * g, 0.0);
+      ASSERT_TRUE(odo.addDcx(dt * k, v, 0.0));
+      ASSERT_EQ(odo.estimate().heading_from_gyro, gyro && k > 0) << "step " << k;
+    }
+    const double q = gyro ? c.gyro_noise_density * c.gyro_noise_density * dt : c.heading_noise * c.heading_noise * ds;
+    const double nn = n;
+    const Eigen::Matrix3d& p = odo.estimate().covariance;
+    const double want_xx = nn * std::pow(c.distance_noise * ds, 2), want_tt = nn * q, want_yt = ds * q * nn * nn / 2.0,
+                 want_yy = ds * ds * q * (nn * nn * nn / 3.0 - nn / 12.0);
+    EXPECT_NEAR(p(0, 0), want_xx, 1e-9 * want_xx);
+    EXPECT_NEAR(p(2, 2), want_tt, 1e-9 * want_tt);
+    EXPECT_NEAR(p(1, 2), want_yt, 1e-9 * want_yt);
+    EXPECT_NEAR(p(2, 1), want_yt, 1e-9 * want_yt);
+    EXPECT_NEAR(p(1, 1), want_yy, 1e-9 * want_yy);
+    EXPECT_NEAR(p(0, 1), 0.0, 1e-18);
+    EXPECT_NEAR(p(0, 2), 0.0, 1e-18);
+    // The figures, for the reader.
+    std::printf("  %s: sigma x %.4f m, y %.4f m, yaw %.5f rad after %.0f m\n", gyro ? "gyro" : "curvature",
+                std::sqrt(p(0, 0)), std::sqrt(p(1, 1)), std::sqrt(p(2, 2)), nn * ds);
+  }
 }
 
 TEST_F(OdometryIntegratorTest, RejectsNonFiniteAndNonAdvancingSamples)
