@@ -96,7 +96,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers
-          hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro)
+          hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro command_schedule)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
