@@ -9,6 +9,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_fleet_time.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
+  test/core/test_log_throttle.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_step_grid.cpp
   test/core/test_twist_command.cpp
@@ -104,7 +105,7 @@ foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gps_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers
           hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro
-          hil_diagnostics sim_diagnostics hil_replay)
+          hil_diagnostics sim_diagnostics hil_replay command_schedule)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
@@ -158,7 +159,8 @@ endforeach()
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
-                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
+                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_fleet_sonar.cpp
+                 test/ros/test_session_logger.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
 
