@@ -55,7 +55,7 @@ TEST(MrptGpsClient, ReportsFixesWithin3mOfTheTruth)
           ++observations;
           if (!g->has_GGA_datum())
             continue;
-          const auto& gga = g->getMsgByClass<mrpt::obs::gps::Message_NMEA_GGA>().fields;
+          const auto& gga = g->getMsgByClass<mrpt::obs::gnss::Message_NMEA_GGA>().fields;
           EXPECT_EQ(gga.fix_quality, 2) << "DGPS";
           ClientFix f;
           const double tod = gga.UTCTime.hour * 3600.0 + gga.UTCTime.minute * 60.0 + gga.UTCTime.sec;
