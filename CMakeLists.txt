@@ -88,7 +88,7 @@ add_library(romeo_core
   src/core/nmea_fix.cpp
   src/core/nmea_gnss.cpp
   src/core/nmea_parse.cpp
-  src/core/nmea_splitter.cpp
+  src/core/line_framing.cpp
   src/core/sick_lms.cpp
   src/core/sick_lms_commands.cpp
   src/core/sick_lms_device.cpp

@@ -29,6 +29,7 @@ catkin_add_gtest(romeo_codec_tests
   test/core/test_dcx_protocol.cpp
   test/core/test_device_emulation.cpp
   test/core/test_dsp3000.cpp
+  test/core/test_line_framing.cpp
   test/core/test_nmea.cpp
   test/core/test_nmea_encode.cpp
   test/core/test_nmea_fix.cpp

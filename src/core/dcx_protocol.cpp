@@ -1,7 +1,6 @@
 #include "romeo/core/dcx_protocol.h"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "romeo/core/nmea_fields.h"
@@ -31,19 +30,11 @@ bool readStatus(const std::string& f, std::uint16_t& out)
   // Exactly four upper-case hex digits, as encodeFeedback prints them.
   if (f.size() != 4)
     return false;
-  unsigned v = 0;
-  for (char c : f)
-  {
-    int d = -1;
-    if (c >= '0' && c <= '9')
-      d = c - '0';
-    else if (c >= 'A' && c <= 'F')
-      d = c - 'A' + 10;
-    if (d < 0)
-      return false;
-    v = v * 16 + static_cast<unsigned>(d);
-  }
-  out = static_cast<std::uint16_t>(v);
+  const int hi = line_framing::hexByte(f[0], f[1], line_framing::HexCase::Upper);
+  const int lo = line_framing::hexByte(f[2], f[3], line_framing::HexCase::Upper);
+  if (hi < 0 || lo < 0)
+    return false;
+  out = static_cast<std::uint16_t>(hi * 256 + lo);
   return true;
 }
 
@@ -88,20 +79,21 @@ std::string encodeSetpoint(const Setpoint& s)
     return std::string();
   std::string body = "DCXSP," + std::to_string(s.seq) + "," + static_cast<char>(s.kind) + "," +
                      nmea::formatFixed(s.speed, 3) + "," + nmea::formatFixed(s.steering, 5);
-  return nmea::frame(body);
+  return line_framing::frame(body);
 }
 
 std::string encodeFeedback(const Feedback& b)
 {
   if (!printable(b.time) || !printable(b.speed) || !printable(b.steering_angle) || !printable(b.curvature))
     return std::string();
-  char status[8];
-  std::snprintf(status, sizeof(status), "%04X", static_cast<unsigned>(b.status));
+  std::string status;
+  line_framing::appendHex(status, static_cast<std::uint8_t>(b.status >> 8));
+  line_framing::appendHex(status, static_cast<std::uint8_t>(b.status & 0xFF));
   std::string body = "DCXFB," + std::to_string(b.seq) + "," + nmea::formatFixed(b.time, 3) + "," +
                      nmea::formatFixed(b.speed, 4) + "," + nmea::formatFixed(b.steering_angle, 5) + "," +
                      nmea::formatFixed(b.curvature, 5) + "," + std::to_string(b.traction_count) + "," +
                      std::to_string(b.steering_count) + "," + status;
-  return nmea::frame(body);
+  return line_framing::frame(body);
 }
 
 DecodeStatus decodeBody(const std::string& body, Message& out)
@@ -126,43 +118,13 @@ DecodeStatus decodeBody(const std::string& body, Message& out)
   return DecodeStatus::Ignored;
 }
 
-Parser::Parser() : splitter_(kMaxLineLength)
+Parser::Parser() : lines_(kMaxLineLength)
 {
 }
 
 std::vector<Message> Parser::feed(const char* data, std::size_t size)
 {
-  std::vector<Message> out;
-  bodies_.clear();
-  splitter_.feed(data, size, bodies_);
-  for (const std::string& body : bodies_)
-  {
-    Message m;
-    switch (decodeBody(body, m))
-    {
-      case DecodeStatus::Decoded:
-        ++stats_.decoded;
-        out.push_back(m);
-        break;
-      case DecodeStatus::Ignored:
-        ++stats_.ignored;
-        break;
-      case DecodeStatus::BadFieldCount:
-        ++stats_.bad_field_count;
-        break;
-      case DecodeStatus::BadField:
-        ++stats_.bad_field;
-        break;
-    }
-  }
-  return out;
-}
-
-Stats Parser::stats() const
-{
-  Stats s = stats_;
-  s.lines = splitter_.stats();
-  return s;
+  return lines_.feed(data, size, [](const std::string& body, Message& m) { return decodeBody(body, m); });
 }
 
 }  // namespace dcx

@@ -319,49 +319,19 @@ DecodeStatus decodeBody(const std::string& body, const ParserConfig& config, Sen
   return decodeInto(decodeGst, f, talker, out, tolerated);
 }
 
-Parser::Parser(const ParserConfig& config) : config_(config), splitter_(config.max_line_length)
+Parser::Parser(const ParserConfig& config) : config_(config), lines_(config.max_line_length)
 {
 }
 
 std::vector<Sentence> Parser::feed(const char* data, std::size_t size)
 {
-  std::vector<Sentence> out;
-  bodies_.clear();
-  splitter_.feed(data, size, bodies_);
-  for (const std::string& body : bodies_)
-  {
-    Sentence s;
+  return lines_.feed(data, size, [this](const std::string& body, Sentence& s) {
     std::uint64_t dropped = 0;
-    switch (decodeBody(body, config_, s, &dropped))
-    {
-      case DecodeStatus::Decoded:
-        ++stats_.decoded;
-        if (dropped > 0)
-          ++stats_.tolerated;
-        out.push_back(std::move(s));
-        break;
-      case DecodeStatus::Ignored:
-        ++stats_.ignored;
-        break;
-      case DecodeStatus::BadAddress:
-        ++stats_.bad_address;
-        break;
-      case DecodeStatus::BadFieldCount:
-        ++stats_.bad_field_count;
-        break;
-      case DecodeStatus::BadField:
-        ++stats_.bad_field;
-        break;
-    }
-  }
-  return out;
-}
-
-ParserStats Parser::stats() const
-{
-  ParserStats s = stats_;
-  s.lines = splitter_.stats();
-  return s;
+    const DecodeStatus status = decodeBody(body, config_, s, &dropped);
+    if (status == DecodeStatus::Decoded && dropped > 0)
+      ++lines_.counts().tolerated;
+    return status;
+  });
 }
 
 }  // namespace nmea

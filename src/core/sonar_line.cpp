@@ -4,32 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "romeo/core/line_framing.h"
+
 namespace romeo
 {
 namespace sonar_line
 {
 namespace
 {
-const char kHex[] = "0123456789ABCDEF";
-
-std::uint8_t xorOf(const std::string& s, std::size_t n)
-{
-  std::uint8_t sum = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    sum ^= static_cast<std::uint8_t>(s[i]);
-  return sum;
-}
-
-std::string withChecksum(std::string payload)
-{
-  const std::uint8_t sum = xorOf(payload, payload.size());
-  payload += '*';
-  payload += kHex[sum >> 4];
-  payload += kHex[sum & 0x0F];
-  payload += '\r';
-  return payload;
-}
-
 std::string twoDigits(int index)
 {
   index = std::clamp(index, 0, kMaxIndex);
@@ -49,20 +31,11 @@ bool digits(const std::string& s, std::size_t from, std::size_t n, std::uint32_t
   return true;
 }
 
-int hexDigit(char c)
-{
-  // Upper case only: the format is ours and says so, and strictness catches more corruption.
-  if (c >= '0' && c <= '9')
-    return c - '0';
-  if (c >= 'A' && c <= 'F')
-    return c - 'A' + 10;
-  return -1;
-}
 }  // namespace
 
 std::string encodeNoEcho(int index)
 {
-  return withChecksum("S" + twoDigits(index) + "R-----");
+  return line_framing::withChecksum("S" + twoDigits(index) + "R-----", "\r");
 }
 
 std::string encodeReading(int index, double range_m)
@@ -77,7 +50,7 @@ std::string encodeReading(int index, double range_m)
   std::uint32_t x = v;
   for (int i = 4; i >= 0; --i, x /= 10)
     r[static_cast<std::size_t>(i)] = static_cast<char>('0' + x % 10);
-  return withChecksum("S" + twoDigits(index) + "R" + r);
+  return line_framing::withChecksum("S" + twoDigits(index) + "R" + r, "\r");
 }
 
 bool decodeLine(const std::string& line, Reading& reading)
@@ -87,9 +60,8 @@ bool decodeLine(const std::string& line, Reading& reading)
   std::uint32_t index = 0;
   if (!digits(line, 1, 2, index))
     return false;
-  const int hi = hexDigit(line[10]);
-  const int lo = hexDigit(line[11]);
-  if (hi < 0 || lo < 0 || xorOf(line, 9) != static_cast<std::uint8_t>(hi * 16 + lo))
+  // Upper case only: the format is ours and says so, and strictness catches more corruption.
+  if (line_framing::checkTail(line, line_framing::HexCase::Upper) != line_framing::Check::Ok)
     return false;
   Reading r;
   r.index = static_cast<int>(index);
@@ -109,84 +81,55 @@ bool decodeLine(const std::string& line, Reading& reading)
   return true;
 }
 
-void Parser::reset()
+Parser::Parser() : cutter_(line_framing::CutterConfig{ 'S', true, kLineLength, false })
 {
-  state_ = State::Hunting;
-  line_.clear();
 }
 
 std::vector<Reading> Parser::feed(const char* data, std::size_t size)
 {
   std::vector<Reading> out;
-  for (std::size_t i = 0; i < size; ++i)
-  {
-    const char c = data[i];
-    if (c == 'S')
-    {
-      if (state_ == State::InLine)
-        ++stats_.truncated;
-      line_.assign(1, c);
-      state_ = State::InLine;
-      continue;
-    }
-    if (c == '\r' || c == '\n')
-    {
-      if (state_ == State::InLine)
-        endLine(out);
-      line_.clear();
-      state_ = State::Hunting;
-      continue;
-    }
-    if (state_ == State::Hunting)
-    {
-      ++stats_.garbage_bytes;
-    }
-    else if (state_ == State::InLine)
-    {
-      if (line_.size() >= kLineLength)
-      {
-        ++stats_.too_long;
-        line_.clear();
-        state_ = State::Skipping;
-      }
-      else
-      {
-        line_ += c;
-      }
-    }
-  }
+  while (cutter_.next(data, size))
+    endLine(cutter_.line(), out);
   return out;
 }
 
-void Parser::endLine(std::vector<Reading>& out)
+void Parser::endLine(const std::string& line, std::vector<Reading>& out)
 {
-  if (line_.size() < kLineLength)
+  if (line.size() < kLineLength)
   {
-    ++stats_.truncated;
+    ++ended_early_;
     return;
   }
   Reading r;
-  if (decodeLine(line_, r))
+  if (decodeLine(line, r))
   {
-    ++stats_.readings;
+    ++readings_;
     out.push_back(r);
     return;
   }
   // Tell a checksum failure from a syntax error: the former hints at line noise, the latter at a
   // sender speaking another format.
-  const bool shape = line_[0] == 'S' && line_[3] == 'R' && line_[9] == '*';
+  const bool shape = line[0] == 'S' && line[3] == 'R' && line[9] == '*';
   Reading dummy;
-  std::string fixed = line_;
-  if (shape)
-  {
-    std::uint8_t sum = xorOf(fixed, 9);
-    fixed[10] = kHex[sum >> 4];
-    fixed[11] = kHex[sum & 0x0F];
-  }
+  std::string fixed = line.substr(0, 10);
+  line_framing::appendHex(fixed, line_framing::checksum(fixed.data(), 9));
   if (shape && decodeLine(fixed, dummy))
-    ++stats_.bad_checksum;
+    ++bad_checksum_;
   else
-    ++stats_.bad_syntax;
+    ++bad_syntax_;
+}
+
+Stats Parser::stats() const
+{
+  const line_framing::CutterStats& c = cutter_.stats();
+  Stats s;
+  s.readings = readings_;
+  s.garbage_bytes = c.garbage_bytes;
+  s.bad_syntax = bad_syntax_;
+  s.bad_checksum = bad_checksum_;
+  s.too_long = c.too_long;
+  s.truncated = c.truncated + ended_early_;
+  return s;
 }
 
 }  // namespace sonar_line

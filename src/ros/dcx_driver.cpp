@@ -68,13 +68,7 @@ void DcxDriver::receive(const char* data, std::size_t size)
   while (const std::optional<dcx::Feedback> f = link_.pollFeedback())
     publish(*f, now);
   const std::uint64_t errors = link_.stats().errors();
-  diagnostics_.update([&](DecodeCounts& d) {
-    const dcx::Stats& s = link_.stats();
-    d.decoded = s.decoded;
-    d.checksum = s.lines.bad_checksum + s.lines.malformed_checksum;
-    d.malformed = errors - d.checksum;
-    d.garbage_bytes = s.lines.garbage_bytes;
-  });
+  diagnostics_.update([&](DecodeCounts& d) { countFramed(d, link_.stats()); });
   if (errors > errors_seen_ && error_log_.ready(now.toSec()))
     ROS_WARN("[%s] %llu malformed DCX lines so far: skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));

@@ -290,6 +290,14 @@ void addConnectionStatus(Diagnostics& d, SerialSession& session, const SerialSes
   d.add("connection", [&session, config](DiagnosticStatus& s) { fillConnectionStatus(s, session, config); });
 }
 
+void countFramed(DecodeCounts& d, const line_framing::FramedStats& s)
+{
+  d.decoded = s.decoded;
+  d.checksum = s.lines.checksumErrors();
+  d.malformed = s.malformed();
+  d.garbage_bytes = s.lines.garbage_bytes;
+}
+
 void addDecodeStatus(Diagnostics& d, std::function<DecodeCounts()> counts)
 {
   auto last = std::make_shared<DecodeCounts>();

@@ -55,13 +55,7 @@ void NmeaGpsDriver::receive(const char* data, std::size_t size)
     for (const nmea::Fix& f : combiner_.add(s))
       publish(f, arrival);
   const std::uint64_t errors = parser_.stats().errors();
-  diagnostics_.update([&](DecodeCounts& d) {
-    const nmea::ParserStats& s = parser_.stats();
-    d.decoded = s.decoded;
-    d.checksum = s.lines.bad_checksum + s.lines.malformed_checksum;
-    d.malformed = errors - d.checksum;
-    d.garbage_bytes = s.lines.garbage_bytes;
-  });
+  diagnostics_.update([&](DecodeCounts& d) { countFramed(d, parser_.stats()); });
   if (errors > errors_seen_ && error_log_.ready(arrival))
     ROS_WARN("[%s] %llu malformed NMEA sentences so far (checksum, length or fields): skipped", log_name_.c_str(),
              static_cast<unsigned long long>(errors));

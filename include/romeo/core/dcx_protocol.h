@@ -1,6 +1,6 @@
 // DCX motion-controller line protocol (our own; the real DCX is a PC bus card without a public serial
 // protocol). NMEA-style ASCII: "$" body "*hh\r\n", hh = XOR of the body, upper-case hex; the framing
-// is nmea::LineSplitter's. Full specification with examples: docs/protocols.md, "DCX line protocol".
+// and the parse-and-count loop are line_framing's. Full specification with examples: docs/protocols.md, "DCX line protocol".
 //
 //   host -> DCX  set-point:  $DCXSP,<seq>,<C|A>,<speed>,<steering>*hh
 //   DCX -> host  feedback:   $DCXFB,<seq>,<time>,<speed>,<angle>,<curvature>,<traction>,<steer>,<status>*hh
@@ -16,7 +16,7 @@
 #include <variant>
 #include <vector>
 
-#include "romeo/core/nmea.h"
+#include "romeo/core/line_framing.h"
 
 namespace romeo
 {
@@ -73,29 +73,15 @@ std::string encodeSetpoint(const Setpoint& setpoint);
 /// The feedback line; empty under the same condition.
 std::string encodeFeedback(const Feedback& feedback);
 
-/// Outcome of decoding one verified body.
-enum class DecodeStatus
-{
-  Decoded,
-  Ignored,        ///< well-formed sentence of another address (not DCXSP/DCXFB)
-  BadFieldCount,
-  BadField
-};
+/// Outcome of decoding one verified body: Decoded, Ignored (a well-formed sentence of another address
+/// than DCXSP/DCXFB), BadFieldCount or BadField; never BadAddress.
+using line_framing::DecodeStatus;
 
 /// Decodes one checksum-verified body ("DCXSP,..." / "DCXFB,...").
 DecodeStatus decodeBody(const std::string& body, Message& out);
 
-/// Counters of Parser.
-struct Stats
-{
-  nmea::SplitterStats lines;
-  std::uint64_t decoded = 0;
-  std::uint64_t ignored = 0;
-  std::uint64_t bad_field_count = 0;
-  std::uint64_t bad_field = 0;
-
-  std::uint64_t errors() const { return lines.rejected() + bad_field_count + bad_field; }
-};
+/// Counters of Parser (bad_address stays 0).
+using Stats = line_framing::FramedStats;
 
 /// Streaming parser for either direction: the one ingestion point of a DCX byte stream.
 class Parser
@@ -104,15 +90,13 @@ public:
   Parser();
   std::vector<Message> feed(const char* data, std::size_t size);
   std::vector<Message> feed(const std::string& bytes) { return feed(bytes.data(), bytes.size()); }
-  void reset() { splitter_.reset(); }
+  void reset() { lines_.reset(); }
 
-  Stats stats() const;
-  std::size_t buffered() const { return splitter_.buffered(); }
+  Stats stats() const { return lines_.stats(); }
+  std::size_t buffered() const { return lines_.buffered(); }
 
 private:
-  nmea::LineSplitter splitter_;
-  Stats stats_;
-  std::vector<std::string> bodies_;
+  line_framing::FramedParser<Message> lines_;
 };
 
 }  // namespace dcx

@@ -1,5 +1,5 @@
-// NMEA 0183 for GPS receivers: the sentence splitter (framing and checksum), the decoded GGA, RMC,
-// VTG and GST records and the streaming parser. ROS-free, std only.
+// NMEA 0183 for GPS receivers: the decoded GGA, RMC, VTG and GST records and the streaming parser
+// (framing and checksum: line_framing.h). ROS-free, std only.
 //
 // Units of every decoded value: angles in decimal degrees (latitude + north, longitude + east,
 // courses clockwise from north, magnetic variation + east), distances and sigmas in metres, speeds in
@@ -27,6 +27,8 @@
 #include <variant>
 #include <vector>
 
+#include "romeo/core/line_framing.h"
+
 namespace romeo
 {
 namespace nmea
@@ -35,58 +37,9 @@ namespace nmea
 constexpr double kKnotToMps = 1852.0 / 3600.0;  ///< 1 international knot in m/s (exact)
 constexpr double kKmhToMps = 1.0 / 3.6;         ///< 1 km/h in m/s
 
-/// XOR of the bytes of body (the text between '$' and '*').
-std::uint8_t checksum(const std::string& body);
-/// "$" + body + "*HH\r\n" with HH the checksum as two upper-case hex digits.
-std::string frame(const std::string& body);
-
-/// Rejections counted by LineSplitter (each counts one line, except garbage_bytes).
-struct SplitterStats
-{
-  std::uint64_t lines = 0;               ///< lines passed on with a valid checksum
-  std::uint64_t garbage_bytes = 0;       ///< bytes outside any line (CR, LF between lines not counted)
-  std::uint64_t bad_checksum = 0;        ///< "*hh" present but does not match
-  std::uint64_t malformed_checksum = 0;  ///< no '*', or not exactly two hex digits after it
-  std::uint64_t too_long = 0;            ///< longer than the configured maximum
-  std::uint64_t truncated = 0;           ///< a new '$' arrived before the line ended
-  std::uint64_t bad_character = 0;       ///< a control or non-ASCII byte inside the line
-
-  /// Lines rejected for any reason (garbage bytes not included).
-  std::uint64_t rejected() const
-  {
-    return bad_checksum + malformed_checksum + too_long + truncated + bad_character;
-  }
-};
-
-/// Splits a byte stream into checksum-verified "$...*hh" lines. Shared by NMEA and the DCX protocol.
-/// A line ends at CR or LF; its length counts '$' through the checksum digits, not the terminator.
-/// Buffering is bounded by max_length; after any rejection it resynchronises at the next '$'.
-/// The checksum digits are accepted in either case (some receivers print lower case), and a doubled
-/// start "$$GGA..." (ST Teseo) is one start: a '$' right after a '$' truncates nothing.
-class LineSplitter
-{
-public:
-  /// max_length: longest accepted line in characters ('$' to the last checksum digit).
-  explicit LineSplitter(std::size_t max_length = 1024);
-
-  /// Consumes size bytes; appends the body (between '$' and '*') of each verified line to bodies.
-  void feed(const char* data, std::size_t size, std::vector<std::string>& bodies);
-  /// Drops any partial line (e.g. after the port was reopened); counters are kept.
-  void reset();
-
-  const SplitterStats& stats() const { return stats_; }
-  /// Bytes held for the line in progress (never more than max_length).
-  std::size_t buffered() const { return line_.size(); }
-
-private:
-  enum class State { Hunting, InLine, Skipping };
-  void endLine(std::vector<std::string>& bodies);
-
-  std::size_t max_length_;
-  State state_ = State::Hunting;
-  std::string line_;  ///< the line in progress, without the leading '$'
-  SplitterStats stats_;
-};
+// The framing ("$" body "*hh\r\n", XOR checksum, splitting into lines) is line_framing's.
+using line_framing::checksum;
+using line_framing::frame;
 
 /// GGA: fix data. quality 0 none, 1 GPS, 2 DGPS, 3 PPS, 4 RTK fixed, 5 RTK float, 6 dead reckoning,
 /// 7 manual, 8 simulator, 9 SBAS. A no-fix GGA has quality 0 and (usually) empty position fields.
@@ -174,34 +127,20 @@ struct ParserConfig
   void validate() const;
 };
 
-/// Outcome of decoding one verified body.
-enum class DecodeStatus
-{
-  Decoded,        ///< out holds the sentence
-  Ignored,        ///< well-formed but not a type we decode (GSA, GSV, GLL, $P..., other talkers)
-  BadAddress,     ///< the address field is empty or not upper-case letters and digits
-  BadFieldCount,  ///< fewer fields than the type's standard count
-  BadField        ///< a field the fix uses does not have the syntax or range of its type
-};
+/// Outcome of decoding one verified body: BadAddress when the address field is empty or not upper-case
+/// letters and digits; Ignored for a well-formed sentence that is not a type we decode (GSA, GSV, GLL,
+/// $P..., other talkers); BadField when a field the fix uses does not have the syntax or range of its type.
+using line_framing::DecodeStatus;
 
 /// Decodes one body (e.g. "GPGGA,093802,5213.1439,N,..."), checksum already verified. tolerated, if
 /// given, is increased by the number of unused fields left empty because they were malformed.
 DecodeStatus decodeBody(const std::string& body, const ParserConfig& config, Sentence& out,
                         std::uint64_t* tolerated = nullptr);
 
-/// Counters of the whole parser: the splitter's plus the decoder's.
-struct ParserStats
+/// Counters of the whole parser: the splitter's plus the decoder's (decoded: GGA/RMC/VTG/GST returned).
+struct ParserStats : line_framing::FramedStats
 {
-  SplitterStats lines;
-  std::uint64_t decoded = 0;          ///< GGA/RMC/VTG/GST returned
-  std::uint64_t ignored = 0;          ///< verified but skipped on purpose (not errors)
-  std::uint64_t tolerated = 0;        ///< decoded sentences with a malformed unused field (not errors)
-  std::uint64_t bad_address = 0;
-  std::uint64_t bad_field_count = 0;
-  std::uint64_t bad_field = 0;
-
-  /// Every rejection (framing, checksum, decoding); ignored sentences and garbage bytes excluded.
-  std::uint64_t errors() const { return lines.rejected() + bad_address + bad_field_count + bad_field; }
+  std::uint64_t tolerated = 0;  ///< decoded sentences with a malformed unused field (not errors)
 };
 
 /// Streaming NMEA parser: the one ingestion point for a GPS byte stream.
@@ -215,18 +154,16 @@ public:
   std::vector<Sentence> feed(const char* data, std::size_t size);
   std::vector<Sentence> feed(const std::string& bytes) { return feed(bytes.data(), bytes.size()); }
   /// Drops any partial line; counters are kept.
-  void reset() { splitter_.reset(); }
+  void reset() { lines_.reset(); }
 
   /// Counters so far (the splitter's included).
-  ParserStats stats() const;
+  ParserStats stats() const { return lines_.stats(); }
   /// Bytes held for the line in progress (bounded by max_line_length).
-  std::size_t buffered() const { return splitter_.buffered(); }
+  std::size_t buffered() const { return lines_.buffered(); }
 
 private:
   ParserConfig config_;
-  LineSplitter splitter_;
-  ParserStats stats_;
-  std::vector<std::string> bodies_;  ///< scratch, reused between calls
+  line_framing::FramedParser<Sentence, ParserStats> lines_;
 };
 
 }  // namespace nmea

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "romeo/core/line_framing.h"
+
 namespace romeo
 {
 namespace sonar_line
@@ -58,24 +60,23 @@ struct Stats
 
 /// Streaming parser: the one ingestion point for the sonar ring's byte stream. A line starts at
 /// 'S' (which occurs nowhere else in a valid line), so every rejection resynchronises at the next
-/// 'S'. Holds at most 12 bytes.
+/// 'S' (line_framing::LineCutter). Holds at most 12 bytes.
 class Parser
 {
 public:
+  Parser();
   std::vector<Reading> feed(const char* data, std::size_t size);
   std::vector<Reading> feed(const std::string& bytes) { return feed(bytes.data(), bytes.size()); }
-  void reset();
+  void reset() { cutter_.reset(); }
 
-  const Stats& stats() const { return stats_; }
-  std::size_t buffered() const { return line_.size(); }
+  Stats stats() const;
+  std::size_t buffered() const { return cutter_.buffered(); }
 
 private:
-  enum class State { Hunting, InLine, Skipping };
-  void endLine(std::vector<Reading>& out);
+  void endLine(const std::string& line, std::vector<Reading>& out);
 
-  State state_ = State::Hunting;
-  std::string line_;
-  Stats stats_;
+  line_framing::LineCutter cutter_;
+  std::uint64_t readings_ = 0, bad_syntax_ = 0, bad_checksum_ = 0, ended_early_ = 0;
 };
 
 }  // namespace sonar_line

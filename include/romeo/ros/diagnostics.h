@@ -29,6 +29,7 @@
 #include <diagnostic_updater/update_functions.h>
 #include <ros/ros.h>
 
+#include "romeo/core/line_framing.h"
 #include "romeo/core/serial_session.h"
 
 namespace romeo
@@ -151,6 +152,10 @@ struct DecodeCounts
   std::uint64_t garbage_bytes = 0;  ///< bytes outside any message (line noise, joining mid-message)
   std::vector<std::pair<std::string, std::uint64_t>> extra;  ///< device-specific counters
 };
+
+/// The counters of a "$...*hh" line parser (NMEA, DCX): checksum = bad or malformed "*hh", malformed =
+/// every other rejection (framing, length, fields); extra is left as it is.
+void countFramed(DecodeCounts& counts, const line_framing::FramedStats& stats);
 
 /// Adds "<name>: data": the counters; WARN while checksum or malformed counts grew since the last period.
 /// counts() is called on the component's queue and must be thread-safe.
