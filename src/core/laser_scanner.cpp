@@ -24,15 +24,6 @@ void LaserConfig::validate() const
   requireNonNegative("range_noise", range_noise);
 }
 
-float rep117Range(bool hit, double range, double range_min, double range_max)
-{
-  if (!hit || range > range_max)
-    return std::numeric_limits<float>::infinity();
-  if (range < range_min)
-    return -std::numeric_limits<float>::infinity();
-  return static_cast<float>(range);
-}
-
 LaserScanner::LaserScanner(const LaserConfig& config, std::uint64_t seed) : config_(config), noise_(seed)
 {
   beam_dirs_.reserve(config_.beams);

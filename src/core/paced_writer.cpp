@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "romeo/core/line_timing.h"
+
 namespace romeo
 {
 namespace
@@ -110,8 +112,8 @@ void PacedWriter::run()
       if (next < now - seconds(kMaxLag))
         next = now;  // idle, or stalled: start the schedule from now rather than burst to catch up
       // A byte reaches the far end when its last bit has been sent: hand the slice over at the end
-      // of its line time, so a message's last byte arrives wireTime after its first bit left.
-      next += seconds(static_cast<double>(slice) * 10.0 / baud);
+      // of its line time, so a message's last byte arrives lineTime after its first bit left.
+      next += seconds(lineTime(slice, baud));
       std::this_thread::sleep_until(next);
       sink_(m.bytes.data() + offset, slice);
       offset += slice;

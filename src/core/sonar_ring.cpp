@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "romeo/core/config_check.h"
-#include "romeo/core/laser_scanner.h"
+#include "romeo/core/rep117.h"
 
 namespace romeo
 {

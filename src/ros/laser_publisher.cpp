@@ -2,16 +2,13 @@
 
 #include <cmath>
 
+#include "romeo/core/sick_lms.h"
+
 namespace romeo
 {
-namespace
-{
-constexpr double kMirrorRateHz = 75.0;
-}  // namespace
-
 double lmsBeamTime(double angle_increment)
 {
-  return angle_increment / (2.0 * M_PI * kMirrorRateHz);
+  return angle_increment / (2.0 * M_PI * sick_lms::kMirrorHz);
 }
 
 LaserPublisherConfig laserPublisherConfig(const LaserConfig& l, const std::string& frame_id)

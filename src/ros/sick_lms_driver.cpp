@@ -1,10 +1,9 @@
 #include "romeo/ros/sick_lms_driver.h"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "romeo/core/config_check.h"
+#include "romeo/core/rep117.h"
 #include "romeo/core/sick_lms_commands.h"
 
 namespace romeo
@@ -12,20 +11,6 @@ namespace romeo
 namespace
 {
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kMirrorTurn = 1.0 / 75.0;  // s: one scan of an LMS 200
-
-sick_lms::ParserConfig fromSensor()
-{
-  sick_lms::ParserConfig c;
-  c.address = sick_lms::kSensorAddress;
-  return c;
-}
-
-// Bytes of one scan telegram: STX, address, length (2), command, count word (2), values, status, CRC (2).
-std::size_t scanBytes(int values)
-{
-  return 9 + 2 * static_cast<std::size_t>(values);
-}
 }  // namespace
 
 SickLmsDriverConfig readSickLmsDriverConfig(const ros::NodeHandle& pnh)
@@ -62,8 +47,7 @@ LaserPublisherConfig sickPublisherConfig(const SickLmsSetup& s, double range_min
   c.angle_max = 0.5 * s.angle_deg * kDegToRad;
   c.angle_increment = static_cast<int>(s.resolution) / 100.0 * kDegToRad;
   c.time_increment = lmsBeamTime(c.angle_increment);
-  c.scan_time = std::max(kMirrorTurn, sick_lms::wireTime(scanBytes(sick_lms::valueCount(s.angle_deg, s.resolution)),
-                                                         s.baud));
+  c.scan_time = sick_lms::scanPeriod(static_cast<std::size_t>(sick_lms::valueCount(s.angle_deg, s.resolution)), s.baud);
   c.range_min = range_min;
   c.range_max = sick_lms::countsToRange(8182, s.units);  // the largest code that is a range
   return c;
@@ -75,7 +59,7 @@ SickLmsDriver::SickLmsDriver(ros::NodeHandle nh, const SickLmsDriverConfig& conf
   , log_name_(log_name)
   , frame_id_(frames.frame(config.link))
   , publisher_(nh, LaserPublisherConfig{})
-  , parser_(fromSensor())
+  , parser_(sick_lms::parserFor(sick_lms::kSensorAddress))
   , logger_(log_name, config.serial.error_repeat)
   , session_(config.serial, *this, std::ref(logger_))
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "scan")
@@ -143,14 +127,12 @@ void SickLmsDriver::handle(const std::vector<sick_lms::Frame>& frames)
     ranges_.resize(scan.ranges.size());
     for (std::size_t i = 0; i < scan.ranges.size(); ++i)
     {
+      // Codes above the largest range (dazzle, no return) give +inf: no hit.
       const double r = sick_lms::countsToRange(scan.ranges[i], setup_.units);
-      ranges_[i] = r < config_.range_min ? -std::numeric_limits<float>::infinity() :
-                   r > range_max_        ? std::numeric_limits<float>::infinity() :
-                                           static_cast<float>(r);
+      ranges_[i] = rep117Range(std::isfinite(r), r, config_.range_min, range_max_);
     }
     // The scan was complete when its telegram began to leave the sensor.
-    const double wire = sick_lms::wireTime(scanBytes(static_cast<int>(scan.ranges.size())), setup_.baud);
-    publisher_.publish(now - ros::Duration(wire), ranges_);
+    publisher_.publish(now - ros::Duration(sick_lms::scanWireTime(scan.ranges.size(), setup_.baud)), ranges_);
     diagnostics_.tick();
   }
   const std::uint64_t errors = parser_.stats().errors();

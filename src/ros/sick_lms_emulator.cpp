@@ -7,15 +7,6 @@
 
 namespace romeo
 {
-namespace
-{
-sick_lms::ParserConfig fromHost()
-{
-  sick_lms::ParserConfig c;
-  c.address = sick_lms::kHostAddress;
-  return c;
-}
-}  // namespace
 
 SickLmsEmulatorConfig readSickLmsEmulatorConfig(const ros::NodeHandle& pnh)
 {
@@ -44,7 +35,7 @@ SickLmsEmulator::SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const 
   : config_(config)
   , log_name_(log_name)
   , device_(config.device)
-  , parser_(fromHost())
+  , parser_(sick_lms::parserFor(sick_lms::kHostAddress))
   , model_(laserForVariant(config.laser.laser, device_.angle(), device_.resolution()), config.laser.seed,
            std::move(world), mount, config.laser.robot_id, log_name)
   , line_(pnh, config.port, [this](const char* d, std::size_t n) { requests(d, n); }, log_name, "SICK LMS 200")

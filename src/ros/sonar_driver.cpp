@@ -1,9 +1,8 @@
 #include "romeo/ros/sonar_driver.h"
 
-#include <limits>
-
 #include "romeo/core/config_check.h"
 #include "romeo/core/line_timing.h"
+#include "romeo/core/rep117.h"
 
 namespace romeo
 {
@@ -53,10 +52,7 @@ SonarDriver::~SonarDriver()
 
 void SonarDriver::publish(const sonar_line::Reading& r, const ros::Time& stamp, double now)
 {
-  const float range = !r.echo                       ? std::numeric_limits<float>::infinity() :
-                      r.range_m < config_.range_min ? -std::numeric_limits<float>::infinity() :
-                      r.range_m > config_.range_max ? std::numeric_limits<float>::infinity() :
-                                                      static_cast<float>(r.range_m);
+  const float range = rep117Range(r.echo, r.range_m, config_.range_min, config_.range_max);
   if (publisher_.publish(stamp, static_cast<std::size_t>(r.index), range))
   {
     diagnostics_.tick();

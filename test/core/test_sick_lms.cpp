@@ -206,6 +206,24 @@ TEST(SickLmsTiming, WireTimeAt8N1)
   EXPECT_DOUBLE_EQ(wireTime(7, 9600.0), 70.0 / 9600.0);
 }
 
+TEST(SickLmsTiming, ScanTelegramBytesIsWhatEncodeScanWrites)
+{
+  // The driver stamps a scan and sizes its period from the value count alone: the count must give the
+  // telegram encodeScan (and so the sensor) sends, byte for byte.
+  for (std::size_t n : { 1u, 101u, 181u, 361u, 401u })
+    EXPECT_EQ(scanTelegramBytes(n), encodeScan(std::vector<std::uint16_t>(n, 1000), Units::Millimetres).size()) << n;
+  EXPECT_EQ(scanTelegramBytes(361), 732u);
+  EXPECT_DOUBLE_EQ(scanWireTime(361, 38400.0), 7320.0 / 38400.0);
+}
+
+TEST(SickLmsTiming, ScanPeriodIsTheMirrorTurnOrTheWireTime)
+{
+  EXPECT_DOUBLE_EQ(scanPeriod(361, 38400.0), 7320.0 / 38400.0) << "the line is the limit at 38400 baud";
+  EXPECT_DOUBLE_EQ(scanPeriod(181, 500000.0), 1.0 / 75.0) << "the mirror is the limit at 500 kbaud";
+  EXPECT_DOUBLE_EQ(scanPeriod(361, 500000.0), 7320.0 / 500000.0);
+  EXPECT_DOUBLE_EQ(scanPeriod(181, 9600.0), 3720.0 / 9600.0);
+}
+
 TEST(SickLmsParser, ResyncsAfterGarbageCrcErrorsAndTruncation)
 {
   const Bytes good = encodeStartContinuous();

@@ -11,6 +11,7 @@
 
 #include "romeo/core/cast_scene.h"
 #include "romeo/core/random.h"
+#include "romeo/core/rep117.h"
 
 namespace romeo
 {
@@ -52,8 +53,6 @@ private:
   CounterNoise noise_;
 };
 
-/// The REP-117 value of a measured range: -inf below range_min, +inf above range_max or without a hit.
-float rep117Range(bool hit, double range, double range_min, double range_max);
 
 }  // namespace romeo
 

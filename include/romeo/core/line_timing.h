@@ -1,15 +1,18 @@
-// When each line of a received chunk arrived: a read can return several lines at once (the reader
-// thread was busy), and stamping them all with the read's time would give equal stamps. ROS-free.
+// Line timing: how long bytes take on an 8N1 line, and when each line of a received chunk arrived (a
+// read can return several lines at once when the reader thread was busy, and stamping them all with
+// the read's time would give equal stamps). ROS-free.
 #ifndef ROMEO_CORE_LINE_TIMING_H
 #define ROMEO_CORE_LINE_TIMING_H
 
 #include <cstddef>
 #include <cstring>
 
-#include "romeo/core/serial_port.h"
 
 namespace romeo
 {
+
+/// Seconds `bytes` take on an 8N1 line (10 bits a byte) at baud bit/s.
+inline double lineTime(std::size_t bytes, double baud) { return static_cast<double>(bytes) * 10.0 / baud; }
 
 /// Cuts a chunk read at `arrival` (s) after each `terminator` and calls fn(data, size, end_time) for
 /// every piece, end_time being when its last byte arrived: arrival less the line time of the bytes

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "romeo/core/line_timing.h"  // lineTime
 #include "romeo/core/serial_line.h"
 
 namespace romeo
@@ -16,8 +17,6 @@ namespace romeo
 bool supportedBaud(int baud);
 /// Throws ConfigError naming `param` unless supportedBaud(baud).
 void requireBaud(const std::string& param, int baud);
-/// Seconds `bytes` take on an 8N1 line (10 bits a byte) at baud bit/s.
-inline double lineTime(std::size_t bytes, int baud) { return static_cast<double>(bytes) * 10.0 / baud; }
 /// The line speed (bit/s) a terminal's termios is set to; 0 if unknown.
 int terminalBaud(int fd);
 

@@ -1,5 +1,5 @@
-// SICK LMS 2xx RS-232 telegrams: CRC, framing, the streaming frame parser and the wire time of a
-// telegram. Commands, replies and scan data are in sick_lms_commands.h. ROS-free.
+// SICK LMS 2xx RS-232 telegrams: CRC, framing, the streaming frame parser and the line timing of a
+// telegram (wire time, scan period). Commands, replies and scan data are in sick_lms_commands.h. ROS-free.
 //
 // Telegram: STX 0x02 | address (0x00 host -> sensor, 0x80 sensor -> host) | length, 2 bytes LE |
 // command | data | CRC-16, 2 bytes LE. The length counts the command and every data byte; in a
@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include "romeo/core/line_timing.h"
 
 namespace romeo
 {
@@ -52,9 +54,25 @@ struct Telegram
 Bytes encodeTelegram(const Telegram& telegram);
 Bytes encodeTelegram(std::uint8_t address, std::uint8_t command, const Bytes& data);
 
-/// Seconds the bytes take on an 8N1 line (10 bits per byte) at baud bit/s, for pacing output.
-inline double wireTime(std::size_t bytes, double baud) { return static_cast<double>(bytes) * 10.0 / baud; }
-inline double wireTime(const Bytes& bytes, double baud) { return wireTime(bytes.size(), baud); }
+/// Seconds the bytes take on an 8N1 line (10 bits per byte) at baud bit/s: lineTime.
+inline double wireTime(std::size_t bytes, double baud) { return lineTime(bytes, baud); }
+inline double wireTime(const Bytes& bytes, double baud) { return lineTime(bytes.size(), baud); }
+
+constexpr double kMirrorHz = 75.0;  ///< mirror turns per second of an LMS 2xx: at most one scan each
+
+/// Bytes of a scan telegram (0xB0) of `values` values: STX, address, length (2), command, count
+/// word (2), the values (2 each), status, CRC (2); what encodeScan writes.
+constexpr std::size_t scanTelegramBytes(std::size_t values) { return 10 + 2 * values; }
+/// Seconds a scan telegram of `values` values takes on the line at baud: the scan was complete when
+/// its telegram began to leave the sensor, this long before its last byte arrived.
+inline double scanWireTime(std::size_t values, double baud) { return lineTime(scanTelegramBytes(values), baud); }
+/// Seconds between scans in continuous output: a mirror turn, or the telegram's wire time when the line
+/// is slower (the sensor sends its latest scan as soon as the line is free).
+inline double scanPeriod(std::size_t values, double baud)
+{
+  const double wire = scanWireTime(values, baud);
+  return wire > 1.0 / kMirrorHz ? wire : 1.0 / kMirrorHz;
+}
 
 /// One item of the byte stream.
 struct Frame
@@ -79,6 +97,15 @@ struct ParserConfig
   /// Throws ConfigError unless 1 <= max_length <= 65535.
   void validate() const;
 };
+
+/// The settings of a parser that accepts only telegrams with this address byte (kSensorAddress on
+/// the host's side, kHostAddress on the sensor's).
+inline ParserConfig parserFor(std::uint8_t address)
+{
+  ParserConfig c;
+  c.address = address;
+  return c;
+}
 
 /// Counters of FrameParser.
 struct ParserStats
