@@ -90,13 +90,14 @@ add_library(romeo_core
   src/core/serial/serial_line.cpp
   src/core/serial/serial_port.cpp
   src/core/serial/serial_session.cpp
+  # device protocols: shared line framing
+  src/core/devices/line_framing.cpp
   # device protocols: NMEA 0183 GPS
   src/core/devices/nmea/nmea_encode.cpp
   src/core/devices/nmea/nmea_fields.cpp
   src/core/devices/nmea/nmea_fix.cpp
   src/core/devices/nmea/nmea_gps.cpp
   src/core/devices/nmea/nmea_parse.cpp
-  src/core/devices/nmea/nmea_splitter.cpp
   # device protocols: SICK LMS 2xx
   src/core/devices/sick_lms/sick_lms.cpp
   src/core/devices/sick_lms/sick_lms_commands.cpp

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "romeo/core/common/config_check.h"
-#include "romeo/core/sensors/laser_scanner.h"
+#include "romeo/core/sensors/rep117.h"
 
 namespace romeo
 {
