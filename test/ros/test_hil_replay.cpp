@@ -247,14 +247,19 @@ TEST_F(HilReplay, CapturedLinesReplayToTheSameMessages)
   }
 
   // The same messages: the replay's last ones are the second session's, all of them, in order; before
-  // them come the first session's (which this test saw only in part live).
+  // them come the first session's (which this test saw only in part live). A topic's first few
+  // messages can be published before this test's subscriber is connected to the replaying driver
+  // (nothing latches), so the first session is required over all topics together, not per topic.
+  std::size_t live_total = 0, replayed_total = 0;
   for (const auto& s : live.streams)
   {
     const auto& l = s->msgs;
     const auto& r = replayed[s->topic].msgs;
     const std::size_t n = l.size();
+    live_total += n;
+    replayed_total += r.size();
     EXPECT_GE(n, 20u) << s->topic;
-    ASSERT_GT(r.size(), n) << s->topic << ": live " << l.size() << " in the second session, replayed " << r.size()
+    ASSERT_GE(r.size(), n) << s->topic << ": live " << l.size() << " in the second session, replayed " << r.size()
                            << " in both";
     std::size_t differ = 0, first = n;
     for (std::size_t i = 0; i < n; ++i)
@@ -269,6 +274,9 @@ TEST_F(HilReplay, CapturedLinesReplayToTheSameMessages)
     EXPECT_EQ(differ, 0u) << s->topic << ": " << differ << " of the last " << n << " messages differ, the first at "
                           << first;
   }
+  // The drivers came up before the unplug (at least 3 messages on every topic, many more on the gyro's
+  // 50 Hz): the replay holds that first session too.
+  EXPECT_GT(replayed_total, live_total + 5u) << "the replay holds no first session";
 
   // A file that is not a capture (a receiver's NMEA log) and a capture cut short: refused, by name and offset.
   const std::string foreign = std::string(ROMEO_TEST_DATA) + "/nmea/garmin17n.log";
