@@ -20,7 +20,7 @@ find_package(PNG REQUIRED)       # map tools only
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
-add_message_files(FILES DriveCommand.msg DcxState.msg)
+add_message_files(FILES ConsumedSecond.msg DriveCommand.msg DcxState.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -39,6 +39,7 @@ add_library(romeo_core
   src/core/command_guard.cpp
   src/core/command_script.cpp
   src/core/config_check.cpp
+  src/core/consumer_tally.cpp
   src/core/dcx_sensor.cpp
   src/core/fleet_config.cpp
   src/core/fleet_registry.cpp
@@ -109,6 +110,7 @@ target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 add_library(romeo_ros
   src/ros/command_input.cpp
   src/ros/command_player.cpp
+  src/ros/consumer_tally_node.cpp
   src/ros/dcx_driver.cpp
   src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
@@ -134,6 +136,7 @@ add_library(romeo_ros
   src/ros/nmea_gps_emulator.cpp
   src/ros/params.cpp
   src/ros/path_recorder.cpp
+  src/ros/sensor_consumer.cpp
   src/ros/sensor_seed.cpp
   src/ros/serial_params.cpp
   src/ros/sick_lms_driver.cpp
@@ -170,6 +173,9 @@ add_library(romeo_nodelets
   src/nodelets/path_recorder_nodelet.cpp
   src/nodelets/sonar_simulator_nodelet.cpp
   src/nodelets/world_markers_nodelet.cpp
+  # benchmark consumers (scripts/scale_benchmark)
+  src/nodelets/consumer_tally_nodelet.cpp
+  src/nodelets/sensor_consumer_nodelet.cpp
   # hardware drivers (serial ports)
   src/nodelets/dcx_driver_nodelet.cpp
   src/nodelets/dsp3000_driver_nodelet.cpp
@@ -193,6 +199,11 @@ target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
 add_executable(fleet_manager src/fleet_manager.cpp)
 target_link_libraries(fleet_manager romeo_ros)
 target_compile_options(fleet_manager PRIVATE ${ROMEO_WARNINGS})
+
+# The scale benchmark's external consumer (`rosrun romeo sensor_consumer`).
+add_executable(sensor_consumer src/sensor_consumer.cpp)
+target_link_libraries(sensor_consumer romeo_ros)
+target_compile_options(sensor_consumer PRIVATE ${ROMEO_WARNINGS})
 
 # Keyboard teleop (`rosrun romeo teleop`): the terminal handling lives with the program, not in a library.
 add_executable(teleop src/teleop/teleop.cpp src/teleop/raw_terminal.cpp)
@@ -224,7 +235,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark
+install(TARGETS ham_simulator fleet_manager sensor_consumer teleop scene_to_bt occupancy_to_bt caster_benchmark
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

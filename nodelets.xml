@@ -66,5 +66,11 @@
     <class name="romeo/SonarEmulator" type="romeo::SonarEmulatorNodelet" base_class_type="nodelet::Nodelet">
       <description>Emulator: the sonar ring on a pseudo-terminal, cone-cast against the shared world.</description>
     </class>
+    <class name="romeo/SensorConsumer" type="romeo::SensorConsumerNodelet" base_class_type="nodelet::Nodelet">
+      <description>Benchmark: reads every sensor message of one vehicle and counts them per simulated second (vehicle_counts).</description>
+    </class>
+    <class name="romeo/ConsumerTally" type="romeo::ConsumerTallyNodelet" base_class_type="nodelet::Nodelet">
+      <description>Benchmark: the fleet's SensorConsumer counts summed per simulated second, on consumed.</description>
+    </class>
   </library>
 </class_libraries>

@@ -23,8 +23,10 @@
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
-  <arg name="params" default="true"/>
-  <arg name="rviz" default="false"/>             <!-- open rviz on the whole fleet (fleet_rviz builds its config) -->            <!-- false: the fleet parameters are already loaded (second manager) -->
+  <arg name="params" default="true"/>            <!-- false: the fleet parameters are already loaded (second manager) -->
+  <arg name="consumers" default="false"/>        <!-- benchmark: a romeo/SensorConsumer per vehicle in the manager -->
+  <arg name="tally" default="false"/>            <!-- benchmark: /benchmark/consumed per simulated second -->
+  <arg name="rviz" default="false"/>             <!-- open rviz on the whole fleet (fleet_rviz builds its config) -->
 
   <param if="$(arg params)" name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -56,6 +58,8 @@
     <param name="world_markers" value="$(arg world_markers)"/>
     <param name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
     <param name="num_worker_threads" type="int" value="$(arg threads)"/>
+    <param name="consumers" value="$(arg consumers)"/>
+    <param name="tally" value="$(arg tally)"/>
     <rosparam param="ids" subst_value="true">$(arg ids)</rosparam>
     <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>

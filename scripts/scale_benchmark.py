@@ -1,10 +1,21 @@
 #!/usr/bin/env python3
 """Scale benchmark: N simulated ROMEO-4R vehicles with the full default sensor suite in one nodelet
-manager (fleet.launch, simulated time), driven by scripted commands. For each N it prints the achieved
-real-time factor, the CPU use and the memory of every process the launch started, at the requested
-real_time_factor 1 and flat out (0). Not a test: it prints figures. Run it through scripts/scale_benchmark."""
+manager (fleet.launch, simulated time), driven by scripted commands, their sensors consumed three ways:
+  none      nothing subscribes (the lasers and sonars then cast nothing: a lower bound, not a use case);
+  manager   a romeo/SensorConsumer nodelet per vehicle in the fleet's manager (zero-copy), as a planner
+            nodelet per vehicle would be;
+  external  one C++ process (sensor_consumer) subscribing to every vehicle's sensors over TCP, as rviz or
+            a recorder would.
+Consumers read every value of scan, sonar/<i>, gps/fix, gyro, odom and dcx and count them per second of
+simulated time; the benchmark checks that every second delivered exactly what the configuration says.
+For each size, mode and requested real-time factor it prints the achieved real-time factor, messages and
+range values delivered per simulated second, the CPU of the simulation and of the external consumer, the
+CPU per vehicle and simulated second, the memory and the start-up time. Not a test: it prints figures.
+Run it through scripts/scale_benchmark."""
 import argparse
+import math
 import os
+import platform
 import signal
 import subprocess
 import sys
@@ -12,11 +23,29 @@ import tempfile
 import threading
 import time
 
-import rospy
-from rosgraph_msgs.msg import Clock
+import yaml
 
 CLK_TCK = os.sysconf("SC_CLK_TCK")
 PAGE = os.sysconf("SC_PAGE_SIZE")
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MODES = ("none", "manager", "external")
+
+
+def expected_per_vehicle():
+    """Messages and values one vehicle's consumer must receive per simulated second, from config/."""
+    def load(name):
+        with open(os.path.join(ROOT, "config", name)) as f:
+            return yaml.safe_load(f)
+    laser, sonar, gps = load("laser.yaml"), load("sonar.yaml"), load("gps.yaml")
+    gyro, vehicle = load("gyro.yaml"), load("vehicle.yaml")
+    control = 1.0 / vehicle["control_period"]
+    return {"scans": laser["rate"], "scan_ranges": laser["rate"] * laser["beams"],
+            "sonar_ranges": sonar["rate"] * sonar["count"], "fixes": gps["rate_hz"], "gyros": gyro["rate_hz"],
+            "odoms": control, "dcxs": control}
+
+
+COUNTS = ("scans", "scan_ranges", "sonar_ranges", "fixes", "gyros", "odoms", "dcxs")
+MESSAGES = ("scans", "sonar_ranges", "fixes", "gyros", "odoms", "dcxs")
 
 
 def fleet_yaml(n, path):
@@ -28,14 +57,13 @@ def fleet_yaml(n, path):
         turn = 0.08 if i % 2 else -0.08
         lines.append(
             f"  - {{id: {i + 1}, x: {x}, y: {y}, orientation: -90, commands: "
-            f"[[0.5, 1.5, {turn}], [20.0, 2.0, {-turn}], [40.0, 1.5, {turn}], [600.0, 0.0, 0.0]]}}")
+            f"[[0.5, 1.5, {turn}], [20.0, 2.0, {-turn}], [40.0, 1.5, {turn}], [100000.0, 0.0, 0.0]]}}")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
-def tree_usage(root):
-    """(cpu seconds, resident bytes) summed over a process and all its descendants (roslaunch puts each
-    node in a session of its own, so the process group is not enough)."""
+def proc_table():
+    """pid -> (ppid, cpu seconds, resident bytes) for every process."""
     stats = {}
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
@@ -47,101 +75,286 @@ def tree_usage(root):
             stats[int(pid)] = (int(fields[1]), (int(fields[11]) + int(fields[12])) / CLK_TCK, int(fields[21]) * PAGE)
         except (OSError, IndexError, ValueError):
             continue
+    return stats
+
+
+def descendants(root, stats):
+    """root and every process below it."""
     children = {}
     for pid, (ppid, _, _) in stats.items():
         children.setdefault(ppid, []).append(pid)
-    cpu, rss, todo = 0.0, 0, [root]
+    out, todo = [], [root]
     while todo:
         pid = todo.pop()
+        out.append(pid)
+        todo.extend(children.get(pid, []))
+    return out
+
+
+def tree_usage(root, stats=None):
+    """(cpu seconds, resident bytes) summed over a process and all its descendants (roslaunch puts each
+    node in a session of its own, so the process group is not enough)."""
+    stats = stats or proc_table()
+    cpu, rss = 0.0, 0
+    for pid in descendants(root, stats):
         if pid in stats:
             cpu += stats[pid][1]
             rss += stats[pid][2]
-        todo.extend(children.get(pid, []))
     return cpu, rss
 
 
-class ClockWatch:
-    def __init__(self):
-        self.t = 0.0
+class Seconds:
+    """The completed simulated seconds published on a romeo/ConsumedSecond topic."""
+
+    def __init__(self, rospy, topic):
+        from romeo.msg import ConsumedSecond
         self.lock = threading.Lock()
-        rospy.Subscriber("/clock", Clock, self.cb, queue_size=10)
+        self.seconds = []
+        self.sub = rospy.Subscriber(topic, ConsumedSecond, self.cb, queue_size=100000)
 
     def cb(self, msg):
         with self.lock:
-            self.t = msg.clock.to_sec()
+            self.seconds.append(msg)
 
-    def now(self):
+    def snapshot(self):
         with self.lock:
-            return self.t
+            return list(self.seconds)
 
 
-def run(n, factor, duration, warmup, port):
-    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
+def sim_at(seconds, wall):
+    """Simulated time at a wall time, interpolated between completed seconds (second k completes when
+    simulated time reaches k + 1)."""
+    pts = sorted((s.wall_time, s.second + 1.0) for s in seconds)
+    if len(pts) < 2:
+        return None
+    pairs = list(zip(pts, pts[1:]))
+    for (w0, s0), (w1, s1) in pairs:
+        if w0 <= wall <= w1 and w1 > w0:
+            return s0 + (s1 - s0) * (wall - w0) / (w1 - w0)
+    # Outside the seconds seen: extrapolate from the nearest two.
+    (w0, s0), (w1, s1) = pairs[0] if wall < pts[0][0] else pairs[-1]
+    return s0 + (s1 - s0) * (wall - w0) / (w1 - w0) if w1 > w0 else None
+
+
+def wait_log(path, text, deadline):
+    while time.time() < deadline:
+        try:
+            with open(path, errors="replace") as f:
+                if text in f.read():
+                    return True
+        except OSError:
+            pass
+        time.sleep(0.2)
+    return False
+
+
+def run(n, mode, factor, args, port):
+    import rospy
+    # Line-buffered logs: the start of simulated time is read from the launch output.
+    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROSCONSOLE_STDOUT_LINE_BUFFERED="1")
+    os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
+    res = {}
     with tempfile.TemporaryDirectory() as d:
         path = os.path.join(d, f"fleet{n}.yaml")
+        log = os.path.join(d, "launch.log")
         fleet_yaml(n, path)
-        launch = subprocess.Popen(
-            ["roslaunch", "-p", str(port), "romeo", "fleet.launch", f"fleet:={path}", "use_sim_time:=true",
-             f"real_time_factor:={factor}", "world_markers:=false"],
-            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        # The manager's tally gives simulated time in every mode (it completes each second as the clock
+        # passes it, or once every consumer nodelet has); the external consumer counts on its own topic.
+        flags = {"none": ["tally:=true"], "manager": ["consumers:=true"], "external": ["tally:=true"]}[mode]
+        t_launch = time.time()
+        with open(log, "w") as out:
+            launch = subprocess.Popen(
+                ["roslaunch", "-p", str(port), "romeo", "fleet.launch", f"fleet:={path}", "use_sim_time:=true",
+                 f"real_time_factor:={factor}", "world_markers:=false", f"threads:={args.threads}"] + flags,
+                env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        consumer = None
         try:
-            os.environ["ROS_MASTER_URI"] = env["ROS_MASTER_URI"]
-            deadline = time.time() + 60.0 + 1.0 * n
-            watch = None
-            while time.time() < deadline:
-                try:
-                    if watch is None:
-                        rospy.init_node(f"scale_benchmark_{port}", anonymous=True, disable_signals=True)
-                        watch = ClockWatch()
-                    if watch.now() > 1.5:  # time has started (it starts at 1 s) and runs
-                        break
-                except Exception:
-                    pass
+            deadline = t_launch + 120.0 + 1.0 * n
+            import rosgraph
+            while not rosgraph.is_master_online(env["ROS_MASTER_URI"]):
+                if launch.poll() is not None or time.time() > deadline:
+                    return None
                 time.sleep(0.2)
-            else:
+            seconds = None
+            while time.time() < deadline and seconds is None and launch.poll() is None:
+                try:
+                    # This process must not listen to /clock (at 300x it would be thousands of messages a
+                    # second in Python): its own simulated-time subscription goes nowhere.
+                    rospy.init_node(f"scale_benchmark_{port}", anonymous=True, disable_signals=True,
+                                    argv=[sys.argv[0], "/clock:=/scale_benchmark/unused_clock"])
+                    rospy.get_param("/fleet/vehicles")
+                    seconds = Seconds(rospy, "/benchmark/consumed")
+                    delivered = Seconds(rospy, "/benchmark/external/consumed") if mode == "external" else seconds
+                except Exception:
+                    time.sleep(0.2)
+            if seconds is None:
                 return None
-            time.sleep(warmup)
-            s0, w0 = watch.now(), time.time()
-            c0, _ = tree_usage(launch.pid)
-            time.sleep(duration)
-            s1, w1 = watch.now(), time.time()
-            c1, rss = tree_usage(launch.pid)
-            return (s1 - s0) / (w1 - w0), 100.0 * (c1 - c0) / (w1 - w0), rss / 2**20
+            if mode == "external":
+                consumer = subprocess.Popen(["rosrun", "romeo", "sensor_consumer", f"_threads:={args.consumer_threads}",
+                                             f"_queue_size:={args.consumer_queue}"],
+                                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                            start_new_session=True)
+            if not wait_log(log, "simulated time starts", deadline):
+                return None
+            res["start"] = time.time() - t_launch
+            while time.time() < deadline and not seconds.snapshot():
+                time.sleep(0.1)
+            if not seconds.snapshot():
+                return None
+            time.sleep(args.warmup)
+            stats = proc_table()
+            w0 = time.time()
+            c0, _ = tree_usage(launch.pid, stats)
+            k0, _ = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
+            # Measure for `duration`, and at least until three simulated seconds completed in the window.
+            cap = w0 + max(args.duration * 20, 300.0)
+            while True:
+                time.sleep(0.2)
+                now = time.time()
+                inside = [s for s in seconds.snapshot() if s.wall_time >= w0]
+                if (now - w0 >= args.duration and len(inside) >= 3) or now > cap:
+                    break
+            stats = proc_table()
+            w1 = time.time()
+            c1, rss = tree_usage(launch.pid, stats)
+            k1, krss = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
+            time.sleep(0.3)  # the second in progress at w1 completes shortly after
+            all_seconds = sorted(seconds.snapshot(), key=lambda s: s.second)
+            s0, s1 = sim_at(all_seconds, w0), sim_at(all_seconds, w1)
+            if s0 is None or s1 is None:
+                return None
+            sim = s1 - s0
+            res["rtf"] = sim / (w1 - w0)
+            res["cpu_sim"] = 100.0 * (c1 - c0) / (w1 - w0)
+            res["cpu_consumer"] = 100.0 * (k1 - k0) / (w1 - w0)
+            res["us_per_vs"] = 1e6 * ((c1 - c0) + (k1 - k0)) / (n * sim) if sim > 0 else float("nan")
+            res["mib"] = (rss + krss) / 2**20
+            # Delivered: every whole second that started and ended inside the window (an external consumer
+            # may trail the simulation: give it a moment to report them).
+            wanted = set(range(math.ceil(s0), math.floor(s1)))
+            until = time.time() + 10.0
+            while time.time() < until and not wanted <= {s.second for s in delivered.snapshot()}:
+                time.sleep(0.2)
+            full = [s for s in delivered.snapshot() if s.second in wanted]
+            res["checked"] = len(wanted)
+            res["missing"] = len(wanted) - len(full)
+            if mode != "none" and full:
+                expected = {k: v * n for k, v in expected_per_vehicle().items()}
+                res["msgs"] = sum(getattr(s, k) for s in full for k in MESSAGES) / len(full)
+                res["ranges"] = sum(s.scan_ranges + s.sonar_ranges for s in full) / len(full)
+                res["short"] = res["missing"] + sum(1 for s in full if any(getattr(s, k) != round(expected[k])
+                                                                           for k in COUNTS))
+            return res
         finally:
-            os.killpg(launch.pid, signal.SIGINT)
-            try:
-                launch.wait(30)
-            except subprocess.TimeoutExpired:
-                os.killpg(launch.pid, signal.SIGKILL)
+            # Everything the launch started, so that nothing outlives the run (roslaunch puts nodes in
+            # sessions of their own).
+            table = proc_table()
+            started = [pid for p in (consumer, launch) if p is not None for pid in descendants(p.pid, table)]
+            for p in (consumer, launch):
+                if p is None:
+                    continue
+                try:
+                    os.killpg(p.pid, signal.SIGINT)
+                except ProcessLookupError:
+                    continue
+            for p in (consumer, launch):
+                if p is None:
+                    continue
+                try:
+                    p.wait(30)
+                except subprocess.TimeoutExpired:
+                    os.killpg(p.pid, signal.SIGKILL)
+            for pid in started:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
             rospy.signal_shutdown("next run")
+
+
+def fmt(res, n, mode):
+    if res is None:
+        return "did not start"
+    exp = expected_per_vehicle()
+    want_msgs = n * sum(exp[k] for k in MESSAGES)
+    want_ranges = n * (exp["scan_ranges"] + exp["sonar_ranges"])
+    if mode == "none":
+        delivered = f"{'-':>10} {'-':>11} {'-':>8}"
+    elif "msgs" in res:
+        ok = "ok" if res["short"] == 0 else f"{res['short']}/{res['checked']} short"
+        delivered = f"{res['msgs']:>10.0f} {res['ranges']:>11.0f} {ok:>8}"
+    else:
+        delivered = f"{'?':>10} {'?':>11} {'no data':>8}"
+    return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} "
+            f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"), want_msgs, want_ranges
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--sizes", default="1,10,50,100", help="fleet sizes, comma-separated")
+    p.add_argument("--sizes", default="1,10,100", help="fleet sizes, comma-separated")
+    p.add_argument("--consumers", default="none,manager,external", help="modes, comma-separated: " + ", ".join(MODES))
+    p.add_argument("--factors", default="0", help="requested real-time factors, comma-separated (0: flat out)")
     p.add_argument("--duration", type=float, default=15.0, help="wall seconds measured per run")
     p.add_argument("--warmup", type=float, default=5.0, help="wall seconds skipped after time starts")
+    p.add_argument("--threads", type=int, default=2, help="the manager's worker threads")
+    p.add_argument("--consumer-threads", type=int, default=1, help="spinner threads of the external consumer")
+    p.add_argument("--consumer-queue", type=int, default=10000, help="subscriber queue size of the external consumer")
     args = p.parse_args()
     sizes = [int(s) for s in args.sizes.split(",")]
-    print(f"romeo scale benchmark: {os.cpu_count()} CPUs; full sensor suite per vehicle (laser 361 beams "
-          "10 Hz, 8 sonars 10 Hz, GPS 5 Hz, gyro 50 Hz, DCX + odometry 20 Hz, physics 100 Hz, "
-          "link frames); CPU in % of one core, all processes of the launch")
-    print(f"{'vehicles':>8} {'requested':>10} {'achieved RTF':>13} {'CPU %':>7} {'memory MiB':>11}")
+    modes = args.consumers.split(",")
+    for m in modes:
+        if m not in MODES:
+            p.error(f"--consumers: unknown mode '{m}' (none, manager, external)")
+    factors = [float(f) for f in args.factors.split(",")]
+    exp = expected_per_vehicle()
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+    print(f"romeo scale benchmark: {' '.join(sys.argv[1:]) or '(defaults)'}")
+    print(f"machine: {os.cpu_count()} CPUs ({cpu}), {platform.release()}; load average before: "
+          f"{open('/proc/loadavg').read().split()[0:3]}")
+    print(f"per vehicle: laser {exp['scans']:g} Hz x {exp['scan_ranges'] / exp['scans']:g} beams, "
+          f"{exp['sonar_ranges'] / 10:g} sonars at 10 Hz, GPS {exp['fixes']:g} Hz, gyro {exp['gyros']:g} Hz, "
+          f"odometry and DCX {exp['dcxs']:g} Hz, physics 100 Hz, link frames (romeo/JointTf); manager threads "
+          f"{args.threads}")
+    print("columns: achieved real-time factor; messages and range values delivered per simulated second "
+          "(checked against the configuration every second); CPU % of one core of the launch (manager, master, "
+          "rosout) and of the external consumer; CPU us per vehicle and simulated second (both); resident MiB "
+          "(both); seconds from roslaunch to simulated time starting")
+    print(f"{'vehicles':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
+          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}")
     port = 11611
     for n in sizes:
-        for factor in (1.0, 0.0):
-            # A fresh rospy per run: each run has its own master.
-            port += 1
-            r = subprocess.run([sys.executable, __file__, "--one", str(n), str(factor), str(args.duration),
-                                str(args.warmup), str(port)], capture_output=True, text=True)
-            line = r.stdout.rstrip().splitlines()[-1] if r.stdout.strip() else "failed"
-            print(f"{n:>8} {('flat out' if factor == 0 else f'{factor:g}x'):>10} {line}", flush=True)
+        for mode in modes:
+            for factor in factors:
+                # A fresh rospy per run: each run has its own master.
+                port += 1
+                r = subprocess.run([sys.executable, __file__, "--one", str(n), mode, str(factor), str(port)]
+                                   + sys.argv[1:], capture_output=True, text=True)
+                lines = r.stdout.rstrip().splitlines()
+                line = lines[-1] if lines else "failed: " + r.stderr[-300:]
+                req = "flat out" if factor == 0 else f"{factor:g}x"
+                print(f"{n:>8} {mode:>9} {req:>9} {line}", flush=True)
+
+    print(f"expected per simulated second and vehicle: {sum(exp[k] for k in MESSAGES):g} messages, "
+          f"{exp['scan_ranges'] + exp['sonar_ranges']:g} range values; load average after: "
+          f"{open('/proc/loadavg').read().split()[0:3]}")
 
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--one":
-        n, factor, duration, warmup, port = sys.argv[2:7]
-        res = run(int(n), float(factor), float(duration), float(warmup), int(port))
-        print("did not start" if res is None else f"{res[0]:>13.2f} {res[1]:>7.0f} {res[2]:>11.0f}")
+        signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # clean up (finally) when stopped
+        n, mode, factor, port = sys.argv[2:6]
+        parser = argparse.ArgumentParser()
+        parser.add_argument("--sizes")
+        parser.add_argument("--consumers")
+        parser.add_argument("--factors")
+        parser.add_argument("--duration", type=float, default=15.0)
+        parser.add_argument("--warmup", type=float, default=5.0)
+        parser.add_argument("--threads", type=int, default=2)
+        parser.add_argument("--consumer-threads", type=int, default=1)
+        parser.add_argument("--consumer-queue", type=int, default=10000)
+        a = parser.parse_args(sys.argv[6:])
+        res = run(int(n), mode, float(factor), a, int(port))
+        out = fmt(res, int(n), mode)
+        print(out if isinstance(out, str) else out[0])
     else:
         main()

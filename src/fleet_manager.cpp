@@ -2,7 +2,8 @@
 // anything starts (a bad entry: one FATAL line naming it, exit 1), then loads every vehicle's nodelets
 // into this process (one world, one lockstep barrier, one registry of bodies), the link frames
 // (romeo/JointTf, or a robot_state_publisher process each when asked), the world markers, and with
-// use_sim_time the clock, last, so time starts once all are in.
+// use_sim_time the clock, last, so time starts once all are in. For benchmarks (scripts/scale_benchmark) it
+// also loads a romeo/SensorConsumer per vehicle (~consumers) and the fleet's romeo/ConsumerTally.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -110,7 +111,7 @@ int main(int argc, char** argv)
   const nodelet::M_string remap;
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
-  std::size_t loaded = 0, failed = 0;
+  std::size_t loaded = 0, failed = 0, started = 0;
   for (const FleetEntry& e : fleet)
   {
     if (!wanted(options, e))
@@ -126,10 +127,25 @@ int main(int argc, char** argv)
       else
         ++failed;
     }
+    ++started;
+    if (options.consumers)
+    {
+      // Every vehicle's count goes to the one tally of the manager.
+      const nodelet::M_string to_tally = { { ns + "/vehicle_counts", "/benchmark/vehicle_counts" } };
+      if (loader.load(ns + "/consumer", "romeo/SensorConsumer", to_tally, no_argv))
+        ++loaded;
+      else
+        ++failed;
+    }
     if (options.robot_state_publisher)
       children.push_back(spawn({ "rosrun", "robot_state_publisher", "robot_state_publisher", "__ns:=" + ns,
                                  "__name:=robot_state_publisher", "_tf_prefix:=" + ns.substr(1),
                                  "_publish_frequency:=100.0" }));
+  }
+  if (options.consumers || options.tally)
+  {
+    ros::param::set("/benchmark/tally/vehicles", options.consumers ? static_cast<int>(started) : 0);
+    loaded += loader.load("/benchmark/tally", "romeo/ConsumerTally", remap, no_argv) ? 1 : 0;
   }
   if (options.world_markers)
   {

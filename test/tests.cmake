@@ -5,6 +5,7 @@
 catkin_add_gtest(romeo_core_tests
   test/core/test_command_guard.cpp
   test/core/test_config.cpp
+  test/core/test_consumer_tally.cpp
   test/core/test_dcx_sensor.cpp
   test/core/test_fleet_time.cpp
   test/core/test_ham_args.cpp
@@ -84,7 +85,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
-          fleet_see_each_other bad_fleet determinism sim_time two_managers
+          fleet_see_each_other bad_fleet determinism sim_time two_managers benchmark_consumers
           hil_drive hil_reconnect hw_missing_port)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
@@ -98,6 +99,7 @@ target_compile_definitions(test_two_managers PRIVATE ROMEO_TEST_DATA="${PROJECT_
 add_dependencies(test_two_managers fleet_manager)
 add_dependencies(test_fleet_see_each_other fleet_manager)
 add_dependencies(test_bad_fleet fleet_manager)
+add_dependencies(test_benchmark_consumers fleet_manager sensor_consumer)
 # The teleop runs on the slave side of a pseudo-terminal (forkpty: libutil).
 target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop>")
 target_link_libraries(test_teleop util)

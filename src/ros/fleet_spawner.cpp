@@ -108,6 +108,8 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
   readParam(pnh, "truth_tf", o.truth_tf);
   readParam(pnh, "world_markers", o.world_markers);
   readParam(pnh, "robot_state_publisher", o.robot_state_publisher);
+  readParam(pnh, "consumers", o.consumers);
+  readParam(pnh, "tally", o.tally);
   XmlRpcValue ids;
   if (pnh.getParam("ids", ids))
   {

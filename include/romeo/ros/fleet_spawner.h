@@ -33,6 +33,8 @@ struct FleetOptions
   bool use_gyro = true, laser = true, sonar = true, gps = true, gyro = true, truth_tf = true;
   bool world_markers = true;
   bool robot_state_publisher = true;
+  bool consumers = false;        ///< benchmark: a romeo/SensorConsumer per vehicle and the tally
+  bool tally = false;            ///< benchmark: romeo/ConsumerTally alone (nothing consumed)
   std::vector<int> ids;          ///< only these vehicles (empty: all), to split a fleet over managers
 };
 
