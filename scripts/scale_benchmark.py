@@ -203,6 +203,21 @@ def run(n, mode, factor, args, port):
                 return None
             time.sleep(args.warmup)
             stats = proc_table()
+            perf = None
+            if args.profile:
+                # The manager (and the external consumer): cpu-clock samples with DWARF call chains.
+                pids = [pid for pid in descendants(launch.pid, stats) if pid in stats and
+                        "fleet_manager" in open(f"/proc/{pid}/cmdline").read()]
+                if consumer:
+                    pids += [pid for pid in descendants(consumer.pid, stats)
+                             if "sensor_consumer" in open(f"/proc/{pid}/cmdline").read()]
+                perf_data = os.path.join(args.profile, f"perf_{n}_{mode}_{factor:g}.data")
+                perf = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", str(args.profile_hz),
+                                         "--call-graph", "dwarf,16384", "-o", perf_data,
+                                         "-p", ",".join(str(p) for p in pids)],
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                time.sleep(0.5)
+                stats = proc_table()
             w0 = time.time()
             c0, _ = tree_usage(launch.pid, stats)
             k0, _ = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
@@ -214,6 +229,8 @@ def run(n, mode, factor, args, port):
                 inside = [s for s in seconds.snapshot() if s.wall_time >= w0]
                 if (now - w0 >= args.duration and len(inside) >= 3) or now > cap:
                     break
+            if perf:
+                perf.send_signal(signal.SIGINT)
             stats = proc_table()
             w1 = time.time()
             c1, rss = tree_usage(launch.pid, stats)
@@ -238,6 +255,9 @@ def run(n, mode, factor, args, port):
             full = [s for s in delivered.snapshot() if s.second in wanted]
             res["checked"] = len(wanted)
             res["missing"] = len(wanted) - len(full)
+            if perf:
+                perf.wait(60)
+                res["profile"] = (perf_data, n * sim, w1 - w0)
             if mode != "none" and full:
                 expected = {k: v * n for k, v in expected_per_vehicle().items()}
                 res["msgs"] = sum(getattr(s, k) for s in full for k in MESSAGES) / len(full)
@@ -299,6 +319,9 @@ def main():
     p.add_argument("--threads", type=int, default=2, help="the manager's worker threads")
     p.add_argument("--consumer-threads", type=int, default=1, help="spinner threads of the external consumer")
     p.add_argument("--consumer-queue", type=int, default=10000, help="subscriber queue size of the external consumer")
+    p.add_argument("--profile", metavar="DIR", help="also record each run with perf (into DIR) and print where "
+                   "the CPU goes, per component (scripts/profile_split.py)")
+    p.add_argument("--profile-hz", type=int, default=499, help="perf sampling rate")
     args = p.parse_args()
     sizes = [int(s) for s in args.sizes.split(",")]
     modes = args.consumers.split(",")
@@ -322,6 +345,9 @@ def main():
     print(f"{'vehicles':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
           f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}")
     port = 11611
+    profiles = []
+    if args.profile:
+        os.makedirs(args.profile, exist_ok=True)
     for n in sizes:
         for mode in modes:
             for factor in factors:
@@ -333,7 +359,12 @@ def main():
                 line = lines[-1] if lines else "failed: " + r.stderr[-300:]
                 req = "flat out" if factor == 0 else f"{factor:g}x"
                 print(f"{n:>8} {mode:>9} {req:>9} {line}", flush=True)
-
+                profiles.append((n, mode, req, lines[:-1]))
+    for n, mode, req, lines in profiles:
+        if lines:
+            print(f"\nprofile: {n} vehicles, consumers {mode}, {req} (CPU of the manager"
+                  f"{' and the external consumer' if mode == 'external' else ''}, perf cpu-clock samples)")
+            print("\n".join(lines))
     print(f"expected per simulated second and vehicle: {sum(exp[k] for k in MESSAGES):g} messages, "
           f"{exp['scan_ranges'] + exp['sonar_ranges']:g} range values; load average after: "
           f"{open('/proc/loadavg').read().split()[0:3]}")
@@ -352,8 +383,13 @@ if __name__ == "__main__":
         parser.add_argument("--threads", type=int, default=2)
         parser.add_argument("--consumer-threads", type=int, default=1)
         parser.add_argument("--consumer-queue", type=int, default=10000)
+        parser.add_argument("--profile")
+        parser.add_argument("--profile-hz", type=int, default=499)
         a = parser.parse_args(sys.argv[6:])
         res = run(int(n), mode, float(factor), a, int(port))
+        if res and "profile" in res:
+            import profile_split
+            profile_split.report(*res["profile"])
         out = fmt(res, int(n), mode)
         print(out if isinstance(out, str) else out[0])
     else:
