@@ -11,6 +11,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_odometry_integrator.cpp
+  test/core/test_registry_index.cpp
   test/core/test_step_grid.cpp
   test/core/test_vehicle_model.cpp)
 target_link_libraries(romeo_core_tests romeo_core gtest_main)
@@ -51,6 +52,7 @@ target_compile_options(romeo_serial_tests PRIVATE ${ROMEO_WARNINGS})
 roslaunch_add_file_check(launch)
 
 catkin_add_gtest(romeo_world_tests
+  test/core/test_cast_index.cpp
   test/core/test_occupancy.cpp
   test/core/test_ray_caster.cpp
   test/core/test_ray_caster_edges.cpp

@@ -1,15 +1,25 @@
 #include "romeo/core/cast_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace romeo
 {
+namespace
+{
+// Below this many bodies, testing each one (behind a bounding-sphere check) beats walking a grid.
+constexpr std::size_t kGridFrom = 8;
+// Grid cells: a few vehicle lengths; at most this many per axis (wider spreads get bigger cells).
+constexpr double kCell = 4.0;
+constexpr int kMaxCells = 256;
+// Slack for comparisons of ranges computed along different paths (m).
+constexpr double kSlack = 1e-6;
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
 
-SurfaceHit castBox(const PlacedBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir,
-                   double max_range)
+SurfaceHit castBoxFrom(const PlacedBox& box, const Eigen::Isometry3d& body_from_world, const Eigen::Vector3d& origin,
+                       const Eigen::Vector3d& unit_dir, double max_range)
 {
   // Slab test in the box's own frame, where the box is axis-aligned.
-  const Eigen::Isometry3d body_from_world = box.world_from_body.inverse();
   const Eigen::Vector3d o = body_from_world * origin;
   const Eigen::Vector3d d = body_from_world.linear() * unit_dir;
   double t_near = 0.0, t_far = max_range;
@@ -51,21 +61,165 @@ SurfaceHit castBox(const PlacedBox& box, const Eigen::Vector3d& origin, const Ei
   h.normal = (box.world_from_body.linear() * n).normalized();
   return h;
 }
+}  // namespace
+
+SurfaceHit castBox(const PlacedBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir,
+                   double max_range)
+{
+  return castBoxFrom(box, box.world_from_body.inverse(), origin, unit_dir, max_range);
+}
 
 CastScene::CastScene(const RayCaster* world, std::vector<PlacedBox> bodies)
   : world_(world), bodies_(std::move(bodies))
 {
+  prepared_.reserve(bodies_.size());
+  double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+  {
+    const PlacedBox& b = bodies_[i];
+    Prepared p;
+    p.body_from_world = b.world_from_body.inverse();
+    p.centre = b.world_from_body * (0.5 * (b.min + b.max));
+    p.radius = 0.5 * (b.max - b.min).norm() * (1.0 + 1e-9) + kSlack;
+    prepared_.push_back(p);
+    x0 = i ? std::min(x0, p.centre.x() - p.radius) : p.centre.x() - p.radius;
+    x1 = i ? std::max(x1, p.centre.x() + p.radius) : p.centre.x() + p.radius;
+    y0 = i ? std::min(y0, p.centre.y() - p.radius) : p.centre.y() - p.radius;
+    y1 = i ? std::max(y1, p.centre.y() + p.radius) : p.centre.y() + p.radius;
+  }
+  if (bodies_.size() < kGridFrom || !std::isfinite(x0 + x1 + y0 + y1))
+    return;
+  cell_ = std::max({ kCell, (x1 - x0) / kMaxCells, (y1 - y0) / kMaxCells });
+  gx_ = x0;
+  gy_ = y0;
+  nx_ = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell_)));
+  // Each body in every cell its disc's bounding square touches: count, then fill (CSR).
+  auto cellRange = [&](const Prepared& p, int& ix0, int& ix1, int& iy0, int& iy1) {
+    auto clampX = [&](double v) { return std::max(0, std::min(nx_ - 1, static_cast<int>(std::floor(v)))); };
+    auto clampY = [&](double v) { return std::max(0, std::min(ny_ - 1, static_cast<int>(std::floor(v)))); };
+    ix0 = clampX((p.centre.x() - p.radius - gx_) / cell_);
+    ix1 = clampX((p.centre.x() + p.radius - gx_) / cell_);
+    iy0 = clampY((p.centre.y() - p.radius - gy_) / cell_);
+    iy1 = clampY((p.centre.y() + p.radius - gy_) / cell_);
+  };
+  cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  int ix0, ix1, iy0, iy1;
+  for (const Prepared& p : prepared_)
+  {
+    cellRange(p, ix0, ix1, iy0, iy1);
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix)
+        ++cell_start_[ix + nx_ * iy + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c)
+    cell_start_[c] += cell_start_[c - 1];
+  cell_items_.resize(cell_start_.back());
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < prepared_.size(); ++i)
+  {
+    cellRange(prepared_[i], ix0, ix1, iy0, iy1);
+    for (int iy = iy0; iy <= iy1; ++iy)
+      for (int ix = ix0; ix <= ix1; ++ix)
+        cell_items_[fill[ix + nx_ * iy]++] = static_cast<std::uint32_t>(i);
+  }
+}
+
+void CastScene::castBody(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir,
+                         double max_range, int skip_owner, SurfaceHit& best, std::size_t& best_index) const
+{
+  const PlacedBox& b = bodies_[i];
+  if (b.owner == skip_owner && skip_owner >= 0)
+    return;
+  // The box lies inside its bounding sphere: a ray that misses the sphere, or meets it only beyond the
+  // nearest hit so far, cannot hit it first.
+  const Prepared& p = prepared_[i];
+  const Eigen::Vector3d v = p.centre - origin;
+  const double along = v.dot(unit_dir);
+  const double off2 = v.squaredNorm() - along * along;
+  if (off2 > p.radius * p.radius || along - p.radius > std::min(max_range, best.range) + kSlack)
+    return;
+  if (along + p.radius < 0.0 && v.squaredNorm() > p.radius * p.radius)
+    return;  // behind the origin
+  const SurfaceHit h = castBoxFrom(b, p.body_from_world, origin, unit_dir, max_range);
+  if (h.hit && (h.range < best.range || (h.range == best.range && i < best_index)))
+  {
+    best = h;
+    best_index = i;
+  }
 }
 
 SurfaceHit CastScene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir, double max_range,
                            int skip_owner) const
 {
-  SurfaceHit best;
+  // The nearest body first (ties: the earlier body), ...
+  SurfaceHit body;
+  std::size_t body_index = kNone;
+  if (nx_ == 0)
+  {
+    for (std::size_t i = 0; i < bodies_.size(); ++i)
+      castBody(i, origin, unit_dir, max_range, skip_owner, body, body_index);
+  }
+  else if (max_range >= 0.0 && origin.allFinite() && unit_dir.allFinite())
+  {
+    // The ray's path in x-y over the grid: clip to it, then step cell by cell, nearest first.
+    const double o[2] = { origin.x() - gx_, origin.y() - gy_ };
+    const double d[2] = { unit_dir.x(), unit_dir.y() };
+    const double size[2] = { nx_ * cell_, ny_ * cell_ };
+    double t0 = 0.0, t1 = max_range;
+    bool inside = true;
+    for (int a = 0; a < 2 && inside; ++a)
+    {
+      if (std::fabs(d[a]) < 1e-300)
+      {
+        inside = o[a] >= 0.0 && o[a] <= size[a];
+        continue;
+      }
+      double ta = -o[a] / d[a], tb = (size[a] - o[a]) / d[a];
+      if (ta > tb)
+        std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+    }
+    if (inside && t0 <= t1)
+    {
+      const int n[2] = { nx_, ny_ };
+      int c[2], step[2];
+      double next[2], delta[2];
+      for (int a = 0; a < 2; ++a)
+      {
+        c[a] = std::max(0, std::min(n[a] - 1, static_cast<int>(std::floor((o[a] + t0 * d[a]) / cell_))));
+        step[a] = d[a] > 0.0 ? 1 : (d[a] < 0.0 ? -1 : 0);
+        next[a] = step[a] == 0 ? HUGE_VAL : ((c[a] + (step[a] > 0 ? 1 : 0)) * cell_ - o[a]) / d[a];
+        delta[a] = step[a] == 0 ? HUGE_VAL : cell_ / std::fabs(d[a]);
+      }
+      double entry = t0;
+      for (;;)
+      {
+        const std::size_t cell = static_cast<std::size_t>(c[0]) + static_cast<std::size_t>(nx_) * c[1];
+        for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+          castBody(cell_items_[k], origin, unit_dir, max_range, skip_owner, body, body_index);
+        const int a = next[0] < next[1] ? 0 : 1;
+        entry = next[a];
+        // A body hit lies in a cell the ray enters at or before the hit: once the next cell starts
+        // beyond the nearest hit so far (or the range), nothing nearer can follow.
+        if (entry > t1 + kSlack || entry > body.range + kSlack)
+          break;
+        c[a] += step[a];
+        next[a] += delta[a];
+        if (c[a] < 0 || c[a] >= n[a])
+          break;
+      }
+    }
+  }
+  // ... then the world, only as far as that body: on a tie the world wins, as it is tested first.
   if (world_)
   {
-    const RayHit r = world_->cast(origin, unit_dir, max_range);
-    if (r.hit)
+    const double reach = body_index == kNone ? max_range : std::min(max_range, body.range + kSlack);
+    const RayHit r = world_->cast(origin, unit_dir, reach);
+    if (r.hit && (body_index == kNone || r.range <= body.range))
     {
+      SurfaceHit best;
       best.hit = true;
       best.range = r.range;
       // The face the ray entered through is the one the entry point lies on: the axis where the
@@ -78,17 +232,10 @@ SurfaceHit CastScene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d&
       best.normal[axis] = unit_dir[axis] > 0.0 ? -1.0 : 1.0;
       if (r.range == 0.0)
         best.normal = -unit_dir;
+      return best;
     }
   }
-  for (const PlacedBox& b : bodies_)
-  {
-    if (b.owner == skip_owner && skip_owner >= 0)
-      continue;
-    const SurfaceHit h = castBox(b, origin, unit_dir, std::min(max_range, best.range));
-    if (h.hit && h.range < best.range)
-      best = h;
-  }
-  return best;
+  return body;
 }
 
 }  // namespace romeo

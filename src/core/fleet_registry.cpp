@@ -1,5 +1,6 @@
 #include "romeo/core/fleet_registry.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "romeo/core/kinematics.h"
@@ -9,6 +10,18 @@ namespace romeo
 namespace
 {
 constexpr std::size_t kHistory = 128;  // steps kept per body: more than the clock's consumer lag
+constexpr std::size_t kSnapshots = 8;  // times kept placed: the sensors' epochs within the lag
+constexpr double kCell = 16.0;         // m, grid cell of a snapshot
+
+std::int64_t cellKey(std::int64_t ix, std::int64_t iy)
+{
+  return (ix << 32) ^ (iy & 0xffffffffLL);
+}
+
+std::int64_t cellOf(double v)
+{
+  return static_cast<std::int64_t>(std::floor(v / kCell));
+}
 }  // namespace
 
 FleetRegistry& FleetRegistry::instance()
@@ -17,32 +30,114 @@ FleetRegistry& FleetRegistry::instance()
   return registry;
 }
 
+FleetRegistry::~FleetRegistry() = default;
+
+std::size_t FleetRegistry::Body::latestBefore(double limit, bool strict) const
+{
+  // Newest first: the sensors ask about the last few steps.
+  for (std::size_t i = count; i > 0; --i)
+  {
+    const double t = at(i - 1).t;
+    if (strict ? t < limit : t <= limit)
+      return i - 1;
+  }
+  return 0;
+}
+
 int FleetRegistry::add(int owner, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
-  const int h = next_++;
-  bodies_[h] = Body{ owner, box_min, box_max, {} };
+  int h;
+  {
+    std::unique_lock<std::shared_mutex> lock(bodies_mutex_);
+    h = next_++;
+    auto body = std::make_unique<Body>();
+    body->owner = owner;
+    body->min = box_min;
+    body->max = box_max;
+    body->ring.resize(kHistory);
+    by_owner_[owner].push_back(body.get());
+    bodies_[h] = std::move(body);
+  }
+  invalidate([](double) { return false; });
   return h;
 }
 
 void FleetRegistry::remove(int handle)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
-  bodies_.erase(handle);
+  {
+    std::unique_lock<std::shared_mutex> lock(bodies_mutex_);
+    auto it = bodies_.find(handle);
+    if (it == bodies_.end())
+      return;
+    auto& same = by_owner_[it->second->owner];
+    same.erase(std::remove(same.begin(), same.end(), it->second.get()), same.end());
+    if (same.empty())
+      by_owner_.erase(it->second->owner);
+    bodies_.erase(it);
+  }
+  invalidate([](double) { return false; });
 }
 
 void FleetRegistry::post(int handle, const BodyState& state)
 {
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = bodies_.find(handle);
-  if (it == bodies_.end())
-    return;
-  std::deque<BodyState>& h = it->second.history;
-  if (!h.empty() && state.t < h.back().t)
-    h.clear();  // time went backwards: a restarted simulation
-  h.push_back(state);
-  while (h.size() > kHistory)
-    h.pop_front();
+  bool everything = false, evicted = false;
+  double oldest = 0.0;
+  {
+    std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
+    auto it = bodies_.find(handle);
+    if (it == bodies_.end())
+      return;
+    Body& b = *it->second;
+    std::lock_guard<std::mutex> body_lock(b.mutex);
+    if (b.count > 0 && state.t < b.at(b.count - 1).t)
+      b.count = 0;  // time went backwards: a restarted simulation
+    everything = b.count == 0;  // a body that had no state was left out of every snapshot
+    if (b.count == b.ring.size())
+    {
+      b.head = (b.head + 1) % b.ring.size();
+      --b.count;
+      evicted = true;
+    }
+    b.ring[(b.head + b.count) % b.ring.size()] = state;
+    ++b.count;
+    oldest = b.at(0).t;
+  }
+  // A snapshot at T used this body's latest state before T: a new state earlier than T changes it, and
+  // so does losing the oldest state when T is not after the new oldest.
+  if (everything)
+    invalidate([](double) { return false; });
+  else if (state.t < newest_snapshot_.load())
+    invalidate([&](double T) { return T <= state.t; });
+  else if (evicted && oldest_snapshot_.load() <= oldest)
+    invalidate([&](double T) { return T > oldest; });
+}
+
+template <typename Keep>
+void FleetRegistry::invalidate(Keep keep)
+{
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  ++generation_;
+  snapshots_.erase(std::remove_if(snapshots_.begin(), snapshots_.end(),
+                                  [&](const std::shared_ptr<const Snapshot>& s) { return !keep(s->t); }),
+                   snapshots_.end());
+  spanLocked();
+}
+
+void FleetRegistry::spanLocked() const
+{
+  double lo = 1e300, hi = -1e300;
+  for (const auto& s : snapshots_)
+  {
+    lo = std::min(lo, s->t);
+    hi = std::max(hi, s->t);
+  }
+  for (const double t : building_)
+  {
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  newest_snapshot_.store(hi);
+  oldest_snapshot_.store(lo);
 }
 
 Eigen::Isometry3d extrapolate(const BodyState& s, double t)
@@ -59,46 +154,117 @@ Eigen::Isometry3d extrapolate(const BodyState& s, double t)
   return s.world_from_base * delta;
 }
 
-std::vector<PlacedBox> FleetRegistry::bodiesAt(double t, int skip_owner, const Eigen::Vector3d& near,
-                                               double radius) const
+std::shared_ptr<FleetRegistry::Snapshot> FleetRegistry::build(double t) const
 {
-  std::vector<PlacedBox> out;
-  std::lock_guard<std::mutex> lock(mutex_);
+  auto snap = std::make_shared<Snapshot>();
+  snap->t = t;
+  std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
+  snap->boxes.reserve(bodies_.size());
   for (const auto& kv : bodies_)
   {
-    const Body& b = kv.second;
-    if (b.owner == skip_owner || b.history.empty())
-      continue;
-    // Latest state strictly before t (or the oldest one, if all are newer).
-    auto it = b.history.end();
-    while (it != b.history.begin() && std::prev(it)->t >= t)
-      --it;
-    const BodyState& s = (it == b.history.begin()) ? b.history.front() : *std::prev(it);
+    const Body& b = *kv.second;
     PlacedBox box;
-    box.world_from_body = extrapolate(s, t);
+    {
+      std::lock_guard<std::mutex> body_lock(b.mutex);
+      if (b.count == 0)
+        continue;
+      // Latest state strictly before t (or the oldest one, if all are newer).
+      box.world_from_body = extrapolate(b.at(b.latestBefore(t, true)), t);
+    }
     box.min = b.min;
     box.max = b.max;
     box.owner = b.owner;
     const Eigen::Vector3d centre = box.world_from_body * (0.5 * (b.min + b.max));
-    if ((centre - near).norm() > radius + 0.5 * (b.max - b.min).norm())
+    const double reach = 0.5 * (b.max - b.min).norm();
+    const auto index = static_cast<std::uint32_t>(snap->boxes.size());
+    snap->boxes.push_back(box);
+    snap->centres.push_back(centre);
+    snap->reach.push_back(reach);
+    snap->max_reach = std::max(snap->max_reach, reach);
+    if (centre.allFinite())
+      snap->cells[cellKey(cellOf(centre.x()), cellOf(centre.y()))].push_back(index);
+    else
+      snap->max_reach = 1e300;  // cannot be binned: every query looks at every box
+  }
+  return snap;
+}
+
+std::shared_ptr<const FleetRegistry::Snapshot> FleetRegistry::snapshotAt(double t) const
+{
+  std::uint64_t generation;
+  {
+    std::lock_guard<std::mutex> lock(snapshots_mutex_);
+    for (const auto& s : snapshots_)
+      if (s->t == t)
+        return s;
+    generation = generation_;
+    // Posts from now on that could change the snapshot being built bump the generation.
+    building_.push_back(t);
+    spanLocked();
+  }
+  std::shared_ptr<const Snapshot> snap = build(t);
+  std::lock_guard<std::mutex> lock(snapshots_mutex_);
+  building_.erase(std::find(building_.begin(), building_.end(), t));
+  if (generation == generation_)
+  {
+    snapshots_.push_back(snap);
+    while (snapshots_.size() > kSnapshots)
+      snapshots_.pop_front();
+  }
+  spanLocked();
+  return snap;
+}
+
+std::vector<PlacedBox> FleetRegistry::bodiesAt(double t, int skip_owner, const Eigen::Vector3d& near,
+                                               double radius) const
+{
+  const std::shared_ptr<const Snapshot> snap = snapshotAt(t);
+  std::vector<std::uint32_t> candidates;
+  const double reach = radius + snap->max_reach + 1e-6;
+  const std::int64_t x0 = cellOf(near.x() - reach), x1 = cellOf(near.x() + reach);
+  const std::int64_t y0 = cellOf(near.y() - reach), y1 = cellOf(near.y() + reach);
+  const double span = static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1);
+  if (!std::isfinite(reach) || !near.allFinite() || !(span <= static_cast<double>(snap->cells.size())))
+  {
+    for (std::uint32_t i = 0; i < snap->boxes.size(); ++i)
+      candidates.push_back(i);
+  }
+  else
+  {
+    for (std::int64_t ix = x0; ix <= x1; ++ix)
+      for (std::int64_t iy = y0; iy <= y1; ++iy)
+      {
+        const auto c = snap->cells.find(cellKey(ix, iy));
+        if (c != snap->cells.end())
+          candidates.insert(candidates.end(), c->second.begin(), c->second.end());
+      }
+    std::sort(candidates.begin(), candidates.end());  // the bodies' order
+  }
+  std::vector<PlacedBox> out;
+  for (const std::uint32_t i : candidates)
+  {
+    const PlacedBox& b = snap->boxes[i];
+    if (b.owner == skip_owner)
       continue;
-    out.push_back(box);
+    if ((snap->centres[i] - near).norm() > radius + snap->reach[i])
+      continue;
+    out.push_back(b);
   }
   return out;
 }
 
 bool FleetRegistry::stateAt(int owner, double t, BodyState& out) const
 {
-  std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& kv : bodies_)
+  std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
+  const auto it = by_owner_.find(owner);
+  if (it == by_owner_.end())
+    return false;
+  for (const Body* b : it->second)
   {
-    const Body& b = kv.second;
-    if (b.owner != owner || b.history.empty())
+    std::lock_guard<std::mutex> body_lock(b->mutex);
+    if (b->count == 0)
       continue;
-    auto it = b.history.end();
-    while (it != b.history.begin() && std::prev(it)->t > t)
-      --it;
-    const BodyState& s = (it == b.history.begin()) ? b.history.front() : *std::prev(it);
+    const BodyState& s = b->at(b->latestBefore(t, false));
     out = s;
     out.world_from_base = extrapolate(s, t);
     out.t = t;
@@ -109,7 +275,7 @@ bool FleetRegistry::stateAt(int owner, double t, BodyState& out) const
 
 std::size_t FleetRegistry::size() const
 {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
   return bodies_.size();
 }
 

@@ -3,6 +3,7 @@
 #ifndef ROMEO_CORE_CAST_SCENE_H
 #define ROMEO_CORE_CAST_SCENE_H
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -35,6 +36,13 @@ SurfaceHit castBox(const PlacedBox& box, const Eigen::Vector3d& origin, const Ei
                    double max_range);
 
 /// The static world plus bodies. Cheap to build per scan; read-only afterwards and thread-safe.
+///
+/// A ray meets only the bodies near it: the bodies' bounding discs (in x-y) are binned on a uniform grid
+/// and the ray walks the cells it crosses (a 2-D DDA), nearest first, until the nearest body hit so far
+/// is closer than the next cell. The world is then cast only up to that body, so a vehicle in front of
+/// a wall also shortens the voxel march. The answer is the one testing every body in list order gives:
+/// the nearest surface, a tie between bodies going to the earlier one, between a body and the world to
+/// the world.
 class CastScene
 {
 public:
@@ -48,8 +56,25 @@ public:
   const std::vector<PlacedBox>& bodies() const { return bodies_; }
 
 private:
+  /// What a ray needs of body i without recomputing it: the inverse pose and a bounding sphere.
+  struct Prepared
+  {
+    Eigen::Isometry3d body_from_world;
+    Eigen::Vector3d centre;  ///< world frame
+    double radius;           ///< m, bounds the box
+  };
+  /// Tests body i against the ray; keeps the nearest (then earliest) hit in best / best_index.
+  void castBody(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir, double max_range,
+                int skip_owner, SurfaceHit& best, std::size_t& best_index) const;
+
   const RayCaster* world_;
   std::vector<PlacedBox> bodies_;
+  std::vector<Prepared> prepared_;
+  // Grid over the bodies' discs (used from kGridFrom bodies on): cell (ix, iy) holds
+  // cell_items_[cell_start_[ix + nx_ * iy] .. cell_start_[ix + nx_ * iy + 1]).
+  double cell_ = 0.0, gx_ = 0.0, gy_ = 0.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> cell_start_, cell_items_;
 };
 
 }  // namespace romeo

@@ -1,12 +1,22 @@
 // The vehicles of one process (one nodelet manager) as bodies the casters can hit: every MotionSimulator
 // posts its true pose each step; a laser or sonar asks for the other vehicles' boxes at the time of its
 // cast. World frame (ENU), metres, seconds of simulated time.
+//
+// Cost per query does not grow with the fleet: the boxes placed at a time t are computed once per t (a
+// snapshot of every body, N extrapolations) and binned on a grid, so a cast asks only the cells within its
+// reach; a vehicle's own state is found through its owner id. The answers are those of asking every body:
+// the same boxes, in the order the bodies were added.
 #ifndef ROMEO_CORE_FLEET_REGISTRY_H
 #define ROMEO_CORE_FLEET_REGISTRY_H
 
+#include <atomic>
+#include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <mutex>
+#include <shared_mutex>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -25,10 +35,16 @@ struct BodyState
   double yaw_rate = 0.0;                                            ///< rad/s about z
 };
 
-/// Process-wide, thread-safe.
+/// Thread-safe: posts, queries, adds and removes may come from any thread.
 class FleetRegistry
 {
 public:
+  FleetRegistry() = default;
+  ~FleetRegistry();
+  FleetRegistry(const FleetRegistry&) = delete;
+  FleetRegistry& operator=(const FleetRegistry&) = delete;
+
+  /// The registry of this process (until managers get a context of their own).
   static FleetRegistry& instance();
 
   /// Adds a body (box min/max in base_link, m) owned by `owner` (the robot id); returns a handle.
@@ -40,7 +56,7 @@ public:
   /// Every body except skip_owner's whose box may come within radius (m) of `near`, placed at time t:
   /// from its latest state strictly before t, moved along its arc to t. Strictly before: with the
   /// lockstep clock every vehicle has posted the previous step when any vehicle casts at t, so the
-  /// answer does not depend on which vehicle stepped first.
+  /// answer does not depend on which vehicle stepped first. In the order the bodies were added.
   std::vector<PlacedBox> bodiesAt(double t, int skip_owner, const Eigen::Vector3d& near, double radius) const;
 
   /// The state of owner's body at time t: the latest state at or before t, moved along its arc to t.
@@ -50,15 +66,49 @@ public:
   std::size_t size() const;
 
 private:
+  /// The latest states of one body, oldest first, in a ring.
   struct Body
   {
     int owner;
     Eigen::Vector3d min, max;
-    std::deque<BodyState> history;
+    mutable std::mutex mutex;
+    std::vector<BodyState> ring;  ///< capacity kHistory
+    std::size_t head = 0;         ///< index of the oldest
+    std::size_t count = 0;
+    const BodyState& at(std::size_t i) const { return ring[(head + i) % ring.size()]; }
+    /// Index of the latest state with t < limit (strict) or <= limit; the oldest if none is.
+    std::size_t latestBefore(double limit, bool strict) const;
   };
-  mutable std::mutex mutex_;
-  std::map<int, Body> bodies_;
+  /// Every body placed at one time, binned on a grid of cells.
+  struct Snapshot
+  {
+    double t;
+    std::vector<PlacedBox> boxes;        ///< in handle order
+    std::vector<Eigen::Vector3d> centres;  ///< of the boxes, world frame
+    std::vector<double> reach;             ///< half diagonal of each box
+    double max_reach = 0.0;
+    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells;
+  };
+  std::shared_ptr<const Snapshot> snapshotAt(double t) const;
+  std::shared_ptr<Snapshot> build(double t) const;
+  /// Drops the snapshots for which keep(t) is false.
+  template <typename Keep>
+  void invalidate(Keep keep);
+
+  mutable std::shared_mutex bodies_mutex_;          ///< the set of bodies (add, remove: exclusive)
+  std::map<int, std::unique_ptr<Body>> bodies_;     ///< by handle
+  std::unordered_map<int, std::vector<const Body*>> by_owner_;  ///< in handle order
   int next_ = 0;
+
+  mutable std::mutex snapshots_mutex_;
+  mutable std::deque<std::shared_ptr<const Snapshot>> snapshots_;  ///< the latest few times asked
+  mutable std::vector<double> building_;                            ///< times of snapshots being built
+  mutable std::uint64_t generation_ = 0;        ///< bumped when snapshots may be stale
+  // Span of the snapshots' times, read without the lock so that a post can tell cheaply that it cannot
+  // change any of them (the usual case: vehicles post the present, sensors ask about the past).
+  mutable std::atomic<double> newest_snapshot_{ -1e300 };
+  mutable std::atomic<double> oldest_snapshot_{ 1e300 };
+  void spanLocked() const;
 };
 
 /// The state moved from its time to t along the arc its speed and yaw rate describe.
