@@ -115,6 +115,7 @@ add_library(romeo_ros
   src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/direct_publisher.cpp
   src/ros/dsp3000_driver.cpp
   src/ros/dsp3000_emulator.cpp
   src/ros/emulated_line.cpp

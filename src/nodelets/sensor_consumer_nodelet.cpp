@@ -6,6 +6,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/sensor_consumer.h"
 
@@ -28,7 +29,7 @@ class SensorConsumerNodelet : public nodelet::Nodelet
       });
     });
   }
-  ros::Publisher pub_;
+  DirectPublisher pub_;
   std::unique_ptr<SensorConsumer> impl_;
 };
 

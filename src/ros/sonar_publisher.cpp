@@ -40,7 +40,7 @@ bool SonarPublisher::publish(const ros::Time& stamp, std::size_t index, float ra
 
 bool SonarPublisher::wanted() const
 {
-  for (const ros::Publisher& p : pubs_)
+  for (const DirectPublisher& p : pubs_)
     if (p.getNumSubscribers() > 0)
       return true;
   return false;

@@ -43,7 +43,9 @@ TEST(SimTime, StampsAdvanceAtTheRealTimeFactor)
                     sonar.last().header.stamp.toSec(), dcx.last().header.stamp.toSec() })
   {
     EXPECT_GT(t, 1.0);
-    EXPECT_LT(t, now + 1e-9);
+    // Not from the future: streams arrive on separate connections, in no particular order across them,
+    // so another stream's newest message may be a few steps newer than the newest ground_truth received.
+    EXPECT_LT(t, now + 0.5);
     EXPECT_GT(t, now - 1.0);  // and recent
   }
   // ground_truth is stamped at every 10 ms step: no step skipped or merged at ten times real time.

@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 
 #include "romeo/core/command_script.h"
+#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/truth_feed.h"
 
 namespace romeo
@@ -32,7 +33,7 @@ private:
   CommandScript script_;
   bool started_ = false;
   ros::Time start_;  ///< the first truth stamp: script time 0
-  ros::Publisher cmd_pub_;
+  DirectPublisher cmd_pub_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 

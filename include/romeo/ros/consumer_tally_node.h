@@ -14,6 +14,7 @@
 
 #include "romeo/ConsumedSecond.h"
 #include "romeo/core/consumer_tally.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -36,7 +37,7 @@ private:
   std::mutex mutex_;
   FleetTally tally_;
   std::vector<CountedSecond> completed_;
-  ros::Publisher pub_;
+  DirectPublisher pub_;
   ros::Subscriber vehicle_sub_, clock_sub_;
 };
 

@@ -12,6 +12,7 @@
 
 #include "romeo/DcxState.h"
 #include "romeo/core/dcx_sensor.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -30,7 +31,7 @@ public:
 
 private:
   std::string frame_id_;
-  ros::Publisher pub_;
+  DirectPublisher pub_;
 };
 
 }  // namespace romeo

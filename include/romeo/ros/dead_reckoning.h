@@ -13,6 +13,7 @@
 #include "romeo/DcxState.h"
 #include "romeo/core/odometry_integrator.h"
 #include "romeo/ros/barrier_member.h"
+#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
@@ -52,7 +53,7 @@ private:
   BarrierMember barrier_;
 
   ros::Subscriber dcx_sub_, gyro_sub_;
-  ros::Publisher odom_pub_;
+  DirectPublisher odom_pub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
 };
 

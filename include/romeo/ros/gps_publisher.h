@@ -13,6 +13,7 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include "romeo/core/gnss_model.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -59,7 +60,7 @@ public:
 
 private:
   GpsPublisherConfig config_;
-  ros::Publisher fix_pub_, vel_pub_;
+  DirectPublisher fix_pub_, vel_pub_;
 };
 
 }  // namespace romeo

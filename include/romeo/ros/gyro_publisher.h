@@ -12,6 +12,7 @@
 #include <sensor_msgs/Imu.h>
 
 #include "romeo/core/gyro_model.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -45,7 +46,7 @@ public:
 
 private:
   GyroPublisherConfig config_;
-  ros::Publisher pub_;
+  DirectPublisher pub_;
 };
 
 }  // namespace romeo

@@ -10,6 +10,7 @@
 
 #include "romeo/core/ackermann.h"
 #include "romeo/core/vehicle_config.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -28,7 +29,7 @@ public:
 
 private:
   VehicleConfig vehicle_;
-  ros::Publisher pub_;
+  DirectPublisher pub_;
 };
 
 }  // namespace romeo

@@ -13,6 +13,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include "romeo/core/laser_scanner.h"
+#include "romeo/ros/direct_publisher.h"
 
 namespace romeo
 {
@@ -54,7 +55,7 @@ public:
 
 private:
   LaserPublisherConfig config_;
-  ros::Publisher pub_;
+  DirectPublisher pub_;
 };
 
 }  // namespace romeo

@@ -25,6 +25,7 @@
 #include "romeo/ros/barrier_member.h"
 #include "romeo/ros/command_input.h"
 #include "romeo/ros/dcx_publisher.h"
+#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/urdf_mount.h"
@@ -67,7 +68,7 @@ private:
   DcxPublisher dcx_publisher_;
   JointStatesPublisher joints_publisher_;
   StepGrid grid_;  ///< which steps each timer tick is due
-  ros::Publisher truth_pub_;
+  DirectPublisher truth_pub_;
   ros::Timer timer_;
   ros::CallbackQueueInterface* queue_;
   int body_;  ///< handle in the FleetRegistry

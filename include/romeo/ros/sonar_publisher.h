@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
 
+#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/params.h"
 
 namespace romeo
@@ -45,7 +46,7 @@ public:
 
 private:
   SonarPublisherConfig config_;
-  std::vector<ros::Publisher> pubs_;
+  std::vector<DirectPublisher> pubs_;
 };
 
 }  // namespace romeo
