@@ -133,6 +133,7 @@ add_library(romeo_ros
   src/ros/laser_simulator.cpp
   src/ros/laser_truth_model.cpp
   src/ros/motion_simulator.cpp
+  src/ros/nodelet_host.cpp
   src/ros/nmea_gps_driver.cpp
   src/ros/nmea_gps_emulator.cpp
   src/ros/params.cpp
@@ -153,7 +154,8 @@ add_library(romeo_ros
   src/ros/truth_state.cpp
   src/ros/urdf_mount.cpp
   src/ros/world_markers.cpp
-  src/ros/world_params.cpp)
+  src/ros/world_params.cpp
+  src/ros/worker_pool.cpp)
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
 target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})

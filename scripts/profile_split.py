@@ -23,10 +23,12 @@ CATEGORIES = [
     ("TCP transport", r"ros::TransportTCP|ros::Connection::|ros::PollSet|ros::PollManager|ros::TransportPublisherLink|"
                       r"ros::TransportSubscriberLink|ros::TopicManager::processPublishQueues|"
                       r"ros::Publication::processPublishQueue|ros::Publication::enqueueMessage"),
+    ("worker pool: looking for work", r"romeo::WorkerPool::work"),
     ("in-process delivery: queues, nodelet dispatch", r"ros::Publication::|ros::IntraProcess|ros::Subscription::|"
                                                      r"ros::SubscriptionQueue|ros::CallbackQueue::|nodelet::detail::|"
                                                      r"romeo::queueCall|romeo::FunctionCallback|ros::Publisher::|"
-                                                     r"romeo::FastPublisher|ros::MessageEvent|ros::SubscriptionCallbackHelper"),
+                                                     r"romeo::DirectPublisher|ros::MessageEvent|ros::SubscriptionCallbackHelper|"
+                                                     r"romeo::SerialQueue|romeo::WorkerPool"),
     ("physics step", r"romeo::VehicleModel|romeo::DcxSensor|romeo::WheelSpin|romeo::CommandInput|"
                      r"romeo::MotionSimulator|romeo::DcxPublisher|romeo::JointStatesPublisher|romeo::jointStatesOf|"
                      r"romeo::CommandGuard"),
@@ -49,6 +51,7 @@ COMPILED = [(name, re.compile(p)) for name, p in CATEGORIES]
 # Thread roles by the outermost recognisable frame.
 ROLES = [
     ("nodelet worker", r"CallbackQueueManager::workerThread"),
+    ("worker pool", r"romeo::WorkerPool::work"),
     ("nodelet manager (dispatch)", r"CallbackQueueManager::managerThread"),
     ("clock", r"romeo::SimClock::run"),
     ("roscpp poll (TCP)", r"PollManager::threadFunc"),

@@ -78,6 +78,21 @@ def proc_table():
     return stats
 
 
+def demand(pids):
+    """Seconds the threads of these processes ran or waited to run (/proc/<pid>/task/*/schedstat): on a
+    machine busy with other work, the CPU they would have used."""
+    total = 0.0
+    for pid in pids:
+        try:
+            for tid in os.listdir(f"/proc/{pid}/task"):
+                with open(f"/proc/{pid}/task/{tid}/schedstat") as f:
+                    run, wait = f.read().split()[:2]
+                total += (int(run) + int(wait)) * 1e-9
+        except (OSError, ValueError):
+            continue
+    return total
+
+
 def descendants(root, stats):
     """root and every process below it."""
     children = {}
@@ -173,44 +188,47 @@ def run(n, mode, factor, args, port):
             import rosgraph
             while not rosgraph.is_master_online(env["ROS_MASTER_URI"]):
                 if launch.poll() is not None or time.time() > deadline:
-                    return None
+                    return "no master"
                 time.sleep(0.2)
-            seconds = None
-            while time.time() < deadline and seconds is None and launch.poll() is None:
-                try:
-                    # This process must not listen to /clock (at 300x it would be thousands of messages a
-                    # second in Python): its own simulated-time subscription goes nowhere.
-                    rospy.init_node(f"scale_benchmark_{port}", anonymous=True, disable_signals=True,
-                                    argv=[sys.argv[0], "/clock:=/scale_benchmark/unused_clock"])
-                    rospy.get_param("/fleet/vehicles")
-                    seconds = Seconds(rospy, "/benchmark/consumed")
-                    delivered = Seconds(rospy, "/benchmark/external/consumed") if mode == "external" else seconds
-                except Exception:
-                    time.sleep(0.2)
-            if seconds is None:
-                return None
+            # This process must not listen to /clock (at 300x it would be thousands of messages a second in
+            # Python): its own simulated-time subscription goes nowhere.
+            rospy.init_node(f"scale_benchmark_{port}", anonymous=True, disable_signals=True,
+                            argv=[sys.argv[0], "/clock:=/scale_benchmark/unused_clock"])
+            while not rospy.has_param("/fleet/vehicles"):
+                if launch.poll() is not None or time.time() > deadline:
+                    return "the fleet was not loaded"
+                time.sleep(0.2)
+            seconds = Seconds(rospy, "/benchmark/consumed")
+            delivered = Seconds(rospy, "/benchmark/external/consumed") if mode == "external" else seconds
             if mode == "external":
                 consumer = subprocess.Popen(["rosrun", "romeo", "sensor_consumer", f"_threads:={args.consumer_threads}",
                                              f"_queue_size:={args.consumer_queue}"],
                                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                             start_new_session=True)
             if not wait_log(log, "simulated time starts", deadline):
-                return None
+                with open(log, errors="replace") as f:
+                    tail = " | ".join(l.strip() for l in f.read().splitlines()[-6:])
+                return "simulated time did not start: " + tail
             res["start"] = time.time() - t_launch
             while time.time() < deadline and not seconds.snapshot():
                 time.sleep(0.1)
             if not seconds.snapshot():
-                return None
+                return "no simulated second completed"
             time.sleep(args.warmup)
             stats = proc_table()
             perf = None
             if args.profile:
                 # The manager (and the external consumer): cpu-clock samples with DWARF call chains.
-                pids = [pid for pid in descendants(launch.pid, stats) if pid in stats and
-                        "fleet_manager" in open(f"/proc/{pid}/cmdline").read()]
-                if consumer:
-                    pids += [pid for pid in descendants(consumer.pid, stats)
-                             if "sensor_consumer" in open(f"/proc/{pid}/cmdline").read()]
+                def named(root, name):
+                    found = []
+                    for pid in descendants(root, stats):
+                        try:
+                            if name in open(f"/proc/{pid}/cmdline").read():
+                                found.append(pid)
+                        except OSError:
+                            pass
+                    return found
+                pids = named(launch.pid, "fleet_manager") + (named(consumer.pid, "sensor_consumer") if consumer else [])
                 perf_data = os.path.join(args.profile, f"perf_{n}_{mode}_{factor:g}.data")
                 perf = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", str(args.profile_hz),
                                          "--call-graph", "dwarf,16384", "-o", perf_data,
@@ -218,6 +236,8 @@ def run(n, mode, factor, args, port):
                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                 time.sleep(0.5)
                 stats = proc_table()
+            watched = descendants(launch.pid, stats) + (descendants(consumer.pid, stats) if consumer else [])
+            d0 = demand(watched)
             w0 = time.time()
             c0, _ = tree_usage(launch.pid, stats)
             k0, _ = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
@@ -233,17 +253,19 @@ def run(n, mode, factor, args, port):
                 perf.send_signal(signal.SIGINT)
             stats = proc_table()
             w1 = time.time()
+            d1 = demand(watched)
             c1, rss = tree_usage(launch.pid, stats)
             k1, krss = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
             time.sleep(0.3)  # the second in progress at w1 completes shortly after
             all_seconds = sorted(seconds.snapshot(), key=lambda s: s.second)
             s0, s1 = sim_at(all_seconds, w0), sim_at(all_seconds, w1)
             if s0 is None or s1 is None:
-                return None
+                return "too few simulated seconds to measure"
             sim = s1 - s0
             res["rtf"] = sim / (w1 - w0)
             res["cpu_sim"] = 100.0 * (c1 - c0) / (w1 - w0)
             res["cpu_consumer"] = 100.0 * (k1 - k0) / (w1 - w0)
+            res["demand"] = 100.0 * (d1 - d0) / (w1 - w0)
             res["us_per_vs"] = 1e6 * ((c1 - c0) + (k1 - k0)) / (n * sim) if sim > 0 else float("nan")
             res["mib"] = (rss + krss) / 2**20
             # Delivered: every whole second that started and ended inside the window (an external consumer
@@ -293,8 +315,8 @@ def run(n, mode, factor, args, port):
 
 
 def fmt(res, n, mode):
-    if res is None:
-        return "did not start"
+    if isinstance(res, str):
+        return "failed: " + res
     exp = expected_per_vehicle()
     want_msgs = n * sum(exp[k] for k in MESSAGES)
     want_ranges = n * (exp["scan_ranges"] + exp["sonar_ranges"])
@@ -305,7 +327,7 @@ def fmt(res, n, mode):
         delivered = f"{res['msgs']:>10.0f} {res['ranges']:>11.0f} {ok:>8}"
     else:
         delivered = f"{'?':>10} {'?':>11} {'no data':>8}"
-    return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} "
+    return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} {res['demand']:>6.0f} "
             f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"), want_msgs, want_ranges
 
 
@@ -340,10 +362,11 @@ def main():
           f"{args.threads}")
     print("columns: achieved real-time factor; messages and range values delivered per simulated second "
           "(checked against the configuration every second); CPU % of one core of the launch (manager, master, "
-          "rosout) and of the external consumer; CPU us per vehicle and simulated second (both); resident MiB "
-          "(both); seconds from roslaunch to simulated time starting")
+          "rosout) and of the external consumer; CPU they wanted (ran or waited to run: on a busy machine, what "
+          "they would have used); CPU us per vehicle and simulated second (both); resident MiB (both); seconds "
+          "from roslaunch to simulated time starting")
     print(f"{'vehicles':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
-          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}")
+          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}")
     port = 11611
     profiles = []
     if args.profile:
@@ -387,7 +410,7 @@ if __name__ == "__main__":
         parser.add_argument("--profile-hz", type=int, default=499)
         a = parser.parse_args(sys.argv[6:])
         res = run(int(n), mode, float(factor), a, int(port))
-        if res and "profile" in res:
+        if isinstance(res, dict) and "profile" in res:
             import profile_split
             profile_split.report(*res["profile"])
         out = fmt(res, int(n), mode)

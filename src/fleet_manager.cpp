@@ -16,7 +16,9 @@
 #include <ros/ros.h>
 
 #include "romeo/core/config_check.h"
+#include "romeo/core/step_barrier.h"
 #include "romeo/ros/fleet_spawner.h"
+#include "romeo/ros/nodelet_host.h"
 
 namespace
 {
@@ -108,6 +110,12 @@ int main(int argc, char** argv)
   }
 
   nodelet::Loader loader(pnh);  // this process is the manager: ~load_nodelet etc. for anyone else
+  // The fleet itself runs on a worker pool of its own (nodelet_host.h), which the lockstep clock helps
+  // with while it waits for the fleet.
+  int threads = 2;
+  pnh.param("num_worker_threads", threads, threads);
+  romeo::NodeletHost host(static_cast<std::size_t>(std::max(1, threads)));
+  romeo::StepBarrier::instance().setHelper([&host] { return host.pool().helpOnce(); });
   const nodelet::M_string remap;
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
@@ -122,7 +130,7 @@ int main(int argc, char** argv)
     {
       if (!enabled(options, e, n.first))
         continue;
-      if (loader.load(ns + "/" + n.first, n.second, remap, no_argv))
+      if (host.load(ns + "/" + n.first, n.second, remap, no_argv))
         ++loaded;
       else
         ++failed;
@@ -132,7 +140,7 @@ int main(int argc, char** argv)
     {
       // Every vehicle's count goes to the one tally of the manager.
       const nodelet::M_string to_tally = { { ns + "/vehicle_counts", "/benchmark/vehicle_counts" } };
-      if (loader.load(ns + "/consumer", "romeo/SensorConsumer", to_tally, no_argv))
+      if (host.load(ns + "/consumer", "romeo/SensorConsumer", to_tally, no_argv))
         ++loaded;
       else
         ++failed;
@@ -145,21 +153,22 @@ int main(int argc, char** argv)
   if (options.consumers || options.tally)
   {
     ros::param::set("/benchmark/tally/vehicles", options.consumers ? static_cast<int>(started) : 0);
-    loaded += loader.load("/benchmark/tally", "romeo/ConsumerTally", remap, no_argv) ? 1 : 0;
+    loaded += host.load("/benchmark/tally", "romeo/ConsumerTally", remap, no_argv) ? 1 : 0;
   }
   if (options.world_markers)
   {
     ros::param::set("/world_markers/world", options.world);
-    loaded += loader.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
+    loaded += host.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
   }
   bool sim_time = false;
   ros::param::get("/use_sim_time", sim_time);
   if (sim_time)
-    loaded += loader.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
+    loaded += host.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
   ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers", loaded, failed,
            children.size());
 
   ros::spin();
+  romeo::StepBarrier::instance().setHelper(nullptr);  // before the pool goes
   stopChildren(children);
   return 0;
 }

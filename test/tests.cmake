@@ -129,7 +129,7 @@ endforeach()
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
-                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp)
+                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_worker_pool.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")
 

@@ -203,9 +203,28 @@ bool StepBarrier::clear(double t, double lag)
 
 bool StepBarrier::waitClear(double t, double lag, double timeout_s)
 {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
   std::unique_lock<std::mutex> lock(mutex_);
   setTargetLocked(t, lag);
-  return changed_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return pending_ == 0; });
+  // Rather than sleep until the members are done, do some of their work: the steps just handed out, a
+  // sensor, a message.
+  while (pending_ != 0 && helper_)
+  {
+    const std::function<bool()> help = helper_;
+    lock.unlock();
+    const bool helped = help();
+    lock.lock();
+    if (!helped || std::chrono::steady_clock::now() > deadline)
+      break;
+  }
+  return changed_.wait_until(lock, deadline, [&] { return pending_ == 0; });
+}
+
+void StepBarrier::setHelper(std::function<bool()> helper)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  helper_ = std::move(helper);
 }
 
 std::string StepBarrier::holder(double t, double lag)

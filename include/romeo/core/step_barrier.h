@@ -70,8 +70,12 @@ public:
   /// progress >= t - lag. Consumers of groups without producers never hold. Makes (t, lag) the target
   /// that report() counts against.
   bool clear(double t, double lag);
-  /// Waits up to timeout_s of wall time for clear(t, lag); returns it.
+  /// Waits up to timeout_s of wall time for clear(t, lag); returns it. While it waits it runs the helper's
+  /// work, if there is a helper and work.
   bool waitClear(double t, double lag, double timeout_s);
+  /// What a thread waiting in waitClear() may do meanwhile: run some pending work of the process (e.g. a
+  /// worker pool's next queue) and return true, or return false when there is none. Empty: just wait.
+  void setHelper(std::function<bool()> helper);
   /// The name of a participant holding the clock at (t, lag), or "" (for diagnostics).
   std::string holder(double t, double lag);
   /// Participants joined so far and still present.
@@ -96,6 +100,7 @@ private:
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
+  std::function<bool()> helper_;
   std::map<int, Member> members_;
   int next_id_ = 0;
   double time_ = 0.0;
