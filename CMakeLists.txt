@@ -47,6 +47,7 @@ add_library(romeo_core
   src/core/kinematics.cpp
   src/core/motion_config.cpp
   src/core/odometry_integrator.cpp
+  src/core/twist_command.cpp
   src/core/vehicle_config.cpp
   src/core/vehicle_model.cpp
   # world and casting
@@ -71,6 +72,7 @@ add_library(romeo_core
   src/core/gnss_model.cpp
   src/core/gnss_profile.cpp
   src/core/gyro_model.cpp
+  src/core/random.cpp
   src/core/sample_clock.cpp
   src/core/step_grid.cpp
   # display and teleop support
@@ -92,6 +94,7 @@ add_library(romeo_core
   src/core/sick_lms_commands.cpp
   src/core/sick_lms_device.cpp
   src/core/sick_lms_startup.cpp
+  src/core/sick_lms_status.cpp
   src/core/sonar_line.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection (POSIX)
   src/core/backoff.cpp
@@ -103,6 +106,12 @@ add_library(romeo_core
   src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
                                               ${GeographicLib_INCLUDE_DIRS})
+# Counter-based noise (src/core/random.cpp): Random123's Philox, header-only (Debian librandom123-dev).
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h)
+if(NOT RANDOM123_INCLUDE_DIR)
+  message(FATAL_ERROR "Random123/philox.h not found: install the Debian package librandom123-dev")
+endif()
+target_include_directories(romeo_core PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(romeo_core PUBLIC ${OCTOMAP_LIBRARIES} ${GeographicLib_LIBRARIES} Threads::Threads)
 target_compile_options(romeo_core PRIVATE ${ROMEO_WARNINGS})
 
@@ -115,7 +124,6 @@ add_library(romeo_ros
   src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
-  src/ros/direct_publisher.cpp
   src/ros/dsp3000_driver.cpp
   src/ros/dsp3000_emulator.cpp
   src/ros/emulated_line.cpp
@@ -136,6 +144,7 @@ add_library(romeo_ros
   src/ros/nodelet_host.cpp
   src/ros/nmea_gps_driver.cpp
   src/ros/nmea_gps_emulator.cpp
+  src/ros/numbered_publisher.cpp
   src/ros/params.cpp
   src/ros/path_recorder.cpp
   src/ros/sensor_consumer.cpp
@@ -229,6 +238,11 @@ foreach(tool scene_to_bt occupancy_to_bt)
   target_link_libraries(${tool} romeo_map_input)
   target_compile_options(${tool} PRIVATE ${ROMEO_WARNINGS})
 endforeach()
+# What the NMEA driver makes of a receiver's capture (`rosrun romeo nmea_fix_dump capture.log`); the
+# corpus check (test/nmea_corpus_check) compares its output with pynmea2's reading of the same logs.
+add_executable(nmea_fix_dump src/tools/nmea_fix_dump.cpp)
+target_link_libraries(nmea_fix_dump romeo_core)
+target_compile_options(nmea_fix_dump PRIVATE ${ROMEO_WARNINGS})
 add_executable(caster_benchmark src/tools/caster_benchmark.cpp)
 target_link_libraries(caster_benchmark romeo_core Threads::Threads)
 target_compile_options(caster_benchmark PRIVATE ${ROMEO_WARNINGS})
@@ -239,6 +253,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS ham_simulator fleet_manager sensor_consumer teleop scene_to_bt occupancy_to_bt caster_benchmark
+  nmea_fix_dump
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -27,7 +27,7 @@ CATEGORIES = [
     ("in-process delivery: queues, nodelet dispatch", r"ros::Publication::|ros::IntraProcess|ros::Subscription::|"
                                                      r"ros::SubscriptionQueue|ros::CallbackQueue::|nodelet::detail::|"
                                                      r"romeo::queueCall|romeo::FunctionCallback|ros::Publisher::|"
-                                                     r"romeo::DirectPublisher|ros::MessageEvent|ros::SubscriptionCallbackHelper|"
+                                                     r"romeo::NumberedPublisher|ros::MessageEvent|ros::SubscriptionCallbackHelper|"
                                                      r"romeo::SerialQueue|romeo::WorkerPool"),
     ("physics step", r"romeo::VehicleModel|romeo::DcxSensor|romeo::WheelSpin|romeo::CommandInput|"
                      r"romeo::MotionSimulator|romeo::DcxPublisher|romeo::JointStatesPublisher|romeo::jointStatesOf|"

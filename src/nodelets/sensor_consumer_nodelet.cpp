@@ -6,7 +6,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
-#include "romeo/ros/direct_publisher.h"
+#include "romeo/ros/numbered_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/sensor_consumer.h"
 
@@ -23,13 +23,14 @@ class SensorConsumerNodelet : public nodelet::Nodelet
       readParam(getNodeHandle(), "sonar/count", sonars);
       readParam(getPrivateNodeHandle(), "sonars", sonars);
       readParam(getPrivateNodeHandle(), "queue_size", queue_size);
-      pub_ = getNodeHandle().advertise<ConsumedSecond>("vehicle_counts", 100);
+      ros::NodeHandle nh = getNodeHandle();
+      pub_ = NumberedPublisher::advertise<ConsumedSecond>(nh, "vehicle_counts", 100);
       return std::make_unique<SensorConsumer>(getNodeHandle(), sonars, queue_size, [this](const CountedSecond& s) {
         pub_.publish(ConsumedSecond::Ptr(new ConsumedSecond(consumedSecondOf(s, 1, ros::WallTime::now().toSec()))));
       });
     });
   }
-  DirectPublisher pub_;
+  NumberedPublisher pub_;
   std::unique_ptr<SensorConsumer> impl_;
 };
 

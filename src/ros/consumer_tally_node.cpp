@@ -7,7 +7,7 @@ namespace romeo
 
 FleetTallyPublisher::FleetTallyPublisher(ros::NodeHandle nh, std::size_t vehicles) : tally_(vehicles)
 {
-  pub_ = nh.advertise<ConsumedSecond>("consumed", 1000);
+  pub_ = NumberedPublisher::advertise<ConsumedSecond>(nh, "consumed", 1000);
   vehicle_sub_ = nh.subscribe("vehicle_counts", 100000, &FleetTallyPublisher::vehicleCb, this);
   if (vehicles == 0)
     clock_sub_ = nh.subscribe("/clock", 10, &FleetTallyPublisher::clockCb, this);

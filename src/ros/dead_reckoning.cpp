@@ -23,6 +23,7 @@ DeadReckoningConfig readDeadReckoningConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "speed_sigma", c.odometry.speed_sigma);
   readParam(pnh, "yaw_rate_sigma", c.odometry.yaw_rate_sigma);
   readParam(pnh, "gyro_timeout", c.odometry.gyro_timeout);
+  readParam(pnh, "gyro_wait", c.odometry.gyro_wait);
   readParam(pnh, "use_gyro", c.use_gyro);
   readParam(pnh, "publish_tf", c.publish_tf);
   c.odometry.validate();
@@ -37,7 +38,7 @@ DeadReckoning::DeadReckoning(ros::NodeHandle nh, const DeadReckoningConfig& conf
   , integrator_(config.odometry)
   , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
 {
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
+  odom_pub_ = NumberedPublisher::advertise<nav_msgs::Odometry>(nh, "odom", 50);
   dcx_sub_ = nh.subscribe("dcx", 20, &DeadReckoning::dcxCb, this, ros::TransportHints().tcpNoDelay());
   if (config_.use_gyro)
     gyro_sub_ = nh.subscribe("gyro", 50, &DeadReckoning::gyroCb, this, ros::TransportHints().tcpNoDelay());
@@ -60,6 +61,9 @@ void DeadReckoning::dcxCb(const DcxState::ConstPtr& msg)
   // passed its stamp, so the heading integral is the same whichever message the manager delivers first.
   held_.push_back(msg);
   drain();
+  // Taken in, if not yet integrated: the lockstep may move on. A held sample waits for gyro stamps
+  // (gyro_wait), never for the clock, so holding the clock here would stop a run without a gyro.
+  barrier_.report(msg->header.stamp);
 }
 
 void DeadReckoning::drain()

@@ -10,8 +10,8 @@
 #include <ros/ros.h>
 
 #include "romeo/core/command_script.h"
-#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/truth_feed.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -33,7 +33,7 @@ private:
   CommandScript script_;
   bool started_ = false;
   ros::Time start_;  ///< the first truth stamp: script time 0
-  DirectPublisher cmd_pub_;
+  NumberedPublisher cmd_pub_;
   TruthFeed feed_;  ///< last: it calls back as soon as it exists
 };
 

@@ -14,7 +14,7 @@
 
 #include "romeo/ConsumedSecond.h"
 #include "romeo/core/consumer_tally.h"
-#include "romeo/ros/direct_publisher.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -37,7 +37,7 @@ private:
   std::mutex mutex_;
   FleetTally tally_;
   std::vector<CountedSecond> completed_;
-  DirectPublisher pub_;
+  NumberedPublisher pub_;
   ros::Subscriber vehicle_sub_, clock_sub_;
 };
 

@@ -12,7 +12,7 @@
 
 #include "romeo/DcxState.h"
 #include "romeo/core/dcx_sensor.h"
-#include "romeo/ros/direct_publisher.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -31,7 +31,7 @@ public:
 
 private:
   std::string frame_id_;
-  DirectPublisher pub_;
+  NumberedPublisher pub_;
 };
 
 }  // namespace romeo

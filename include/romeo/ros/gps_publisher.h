@@ -13,7 +13,7 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include "romeo/core/gnss_model.h"
-#include "romeo/ros/direct_publisher.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -60,7 +60,7 @@ public:
 
 private:
   GpsPublisherConfig config_;
-  DirectPublisher fix_pub_, vel_pub_;
+  NumberedPublisher fix_pub_, vel_pub_;
 };
 
 }  // namespace romeo

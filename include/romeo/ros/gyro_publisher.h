@@ -12,7 +12,7 @@
 #include <sensor_msgs/Imu.h>
 
 #include "romeo/core/gyro_model.h"
-#include "romeo/ros/direct_publisher.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -46,7 +46,7 @@ public:
 
 private:
   GyroPublisherConfig config_;
-  DirectPublisher pub_;
+  NumberedPublisher pub_;
 };
 
 }  // namespace romeo

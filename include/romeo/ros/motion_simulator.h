@@ -3,9 +3,10 @@
 // loaded machine is made up at the next tick); every control_period it
 // publishes the DCX data and the joint states. Sensor simulators take their timing from the
 // ground_truth stamps, so the whole vehicle follows this one clock.
-// Topics (relative to the robot's namespace): cmd (in), dcx, ground_truth, joint_states (out). In
-// hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx), so
-// the vehicle is driven, and measured, through the DCX serial line and its driver.
+// Topics (relative to the robot's namespace): cmd, cmd_vel (in), dcx, ground_truth, joint_states (out).
+// In hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx) and
+// cmd_vel to hil/cmd_vel, so the vehicle is driven, and measured, through the DCX serial line and its
+// driver.
 // With a romeo/SimClock in the same manager, the clock hands every step to this nodelet directly (the
 // lockstep that makes runs replay) and the ROS timer is stopped. Every step's true pose also goes to the
 // manager's FleetRegistry, where the other vehicles' sensors see this one.
@@ -25,10 +26,10 @@
 #include "romeo/ros/barrier_member.h"
 #include "romeo/ros/command_input.h"
 #include "romeo/ros/dcx_publisher.h"
-#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/joint_states_publisher.h"
 #include "romeo/ros/params.h"
 #include "romeo/ros/urdf_mount.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -68,7 +69,7 @@ private:
   DcxPublisher dcx_publisher_;
   JointStatesPublisher joints_publisher_;
   StepGrid grid_;  ///< which steps each timer tick is due
-  DirectPublisher truth_pub_;
+  NumberedPublisher truth_pub_;
   ros::Timer timer_;
   ros::CallbackQueueInterface* queue_;
   int body_;  ///< handle in the FleetRegistry

@@ -11,8 +11,8 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
 
-#include "romeo/ros/direct_publisher.h"
 #include "romeo/ros/params.h"
+#include "romeo/ros/numbered_publisher.h"
 
 namespace romeo
 {
@@ -43,10 +43,13 @@ public:
   std::size_t size() const { return pubs_.size(); }
   /// True when anyone subscribes to any sonar (casters skip the work otherwise).
   bool wanted() const;
+  /// A firing not cast because nobody subscribes: counts one reading on every sonar as published (as
+  /// roscpp counts a publish() without subscribers), so the next header.seq are those they would have had.
+  void skip();
 
 private:
   SonarPublisherConfig config_;
-  std::vector<DirectPublisher> pubs_;
+  std::vector<NumberedPublisher> pubs_;
 };
 
 }  // namespace romeo
