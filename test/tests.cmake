@@ -97,7 +97,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
-          fleet_see_each_other bad_fleet determinism sim_time two_managers benchmark_consumers numbered_publisher
+          fleet_see_each_other bad_fleet determinism sim_time two_managers benchmark_consumers numbered_publisher param_batch
           hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)

@@ -131,9 +131,11 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
 void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue defaults,
                         const std::string& robot_description)
 {
+  // The vehicle's whole namespace in one call (it replaces what was there: the namespace is the fleet's).
   const std::string base = ns(e.vehicle.id);
-  ros::param::set(base + "/robot_description", robot_description);
-  ros::param::set(base + "/frame_prefix", base.substr(1));
+  XmlRpcValue tree;
+  tree["robot_description"] = robot_description;
+  tree["frame_prefix"] = base.substr(1);
   for (const auto& n : vehicleNodelets())
   {
     XmlRpcValue p = defaults.hasMember(n.first) ? defaults[n.first] : XmlRpcValue();
@@ -157,8 +159,9 @@ void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue 
       p["world"] = o.world;
     if (n.first == "command_player" && e.commands.valid())
       p["commands"] = e.commands;
-    ros::param::set(base + "/" + n.first, p);
+    tree[n.first] = p;
   }
+  ros::param::set(base, tree);
 }
 
 }  // namespace romeo

@@ -1,5 +1,9 @@
 #include "romeo/ros/params.h"
 
+#include <cmath>
+
+#include <ros/param.h>
+
 #include "romeo/core/config_check.h"
 
 namespace romeo
@@ -7,12 +11,88 @@ namespace romeo
 namespace
 {
 
+thread_local ParamBatch* t_batch = nullptr;
+
+using XmlRpc::XmlRpcValue;
+
+// What ros::param::get(key, T&) accepts, for a value already fetched (roscpp's param.cpp: a double takes
+// an int; an int takes a double, rounded half away from zero as roscpp does).
+bool convert(XmlRpcValue& v, double& out)
+{
+  if (v.getType() == XmlRpcValue::TypeInt)
+    out = static_cast<int>(v);
+  else if (v.getType() == XmlRpcValue::TypeDouble)
+    out = static_cast<double>(v);
+  else
+    return false;
+  return true;
+}
+
+bool convert(XmlRpcValue& v, int& out)
+{
+  if (v.getType() == XmlRpcValue::TypeInt)
+    out = static_cast<int>(v);
+  else if (v.getType() == XmlRpcValue::TypeDouble)
+  {
+    double d = static_cast<double>(v);
+    d = std::fmod(d, 1.0) < 0.5 ? std::floor(d) : std::ceil(d);
+    out = static_cast<int>(d);
+  }
+  else
+    return false;
+  return true;
+}
+
+bool convert(XmlRpcValue& v, bool& out)
+{
+  if (v.getType() != XmlRpcValue::TypeBoolean)
+    return false;
+  out = static_cast<bool>(v);
+  return true;
+}
+
+bool convert(XmlRpcValue& v, std::string& out)
+{
+  if (v.getType() != XmlRpcValue::TypeString)
+    return false;
+  out = static_cast<std::string>(v);
+  return true;
+}
+
+bool convert(XmlRpcValue& v, std::vector<double>& out)
+{
+  if (v.getType() != XmlRpcValue::TypeArray)
+    return false;
+  std::vector<double> r;
+  for (int i = 0; i < v.size(); ++i)
+  {
+    double d = 0.0;
+    if (!convert(v[i], d))
+      return false;
+    r.push_back(d);
+  }
+  out = r;
+  return true;
+}
+
 template <typename T>
 void readTyped(const ros::NodeHandle& nh, const std::string& name, T& value, const char* type)
 {
+  T read{};
+  ParamBatch* batch = ParamBatch::active();
+  const std::string key = batch ? nh.resolveName(name) : std::string();
+  if (batch && batch->covers(key))
+  {
+    XmlRpcValue v;
+    if (!batch->lookup(key, v))
+      return;
+    if (!convert(v, read))
+      throw ConfigError(key, std::string("must be of type ") + type);
+    value = read;
+    return;
+  }
   if (!nh.hasParam(name))
     return;
-  T read{};
   if (!nh.getParam(name, read))
     throw ConfigError(nh.resolveName(name), std::string("must be of type ") + type);
   value = read;
@@ -36,6 +116,60 @@ std::string trimmedPrefix(std::string p)
 }
 
 }  // namespace
+
+ParamBatch::ParamBatch(const std::string& ns) : ns_(ros::names::resolve(ns, false))
+{
+  while (ns_.size() > 1 && ns_.back() == '/')
+    ns_.pop_back();
+  if (!t_batch)
+  {
+    t_batch = this;
+    owner_ = true;
+  }
+}
+
+ParamBatch::~ParamBatch()
+{
+  if (owner_)
+    t_batch = nullptr;
+}
+
+ParamBatch* ParamBatch::active()
+{
+  return t_batch;
+}
+
+bool ParamBatch::covers(const std::string& key) const
+{
+  return ns_.size() > 1 && key.size() > ns_.size() + 1 && key.compare(0, ns_.size(), ns_) == 0 &&
+         key[ns_.size()] == '/';
+}
+
+bool ParamBatch::lookup(const std::string& key, XmlRpcValue& value)
+{
+  if (!fetched_)
+  {
+    if (!ros::param::get(ns_, tree_))
+      tree_ = XmlRpcValue();  // no such namespace: nothing in it
+    fetched_ = true;
+  }
+  // Down the tree, one name at a time: /romeo3/laser + noise/sigma.
+  XmlRpcValue* at = &tree_;
+  std::size_t from = ns_.size() + 1;
+  while (true)
+  {
+    const std::size_t slash = key.find('/', from);
+    const std::string name = key.substr(from, slash == std::string::npos ? std::string::npos : slash - from);
+    if (at->getType() != XmlRpcValue::TypeStruct || !at->hasMember(name))
+      return false;
+    at = &(*at)[name];
+    if (slash == std::string::npos)
+      break;
+    from = slash + 1;
+  }
+  value = *at;
+  return true;
+}
 
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value)
 {

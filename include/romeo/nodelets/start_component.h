@@ -10,10 +10,12 @@
 
 #include <ros/console.h>
 
+#include "romeo/ros/params.h"
+
 namespace romeo
 {
 
-/// Calls make(); on any exception logs a FATAL line with the nodelet's name (as NODELET_FATAL does) and
+/// Calls make() (its readParam calls fetch in bulk: ParamBatch); on any exception logs a FATAL line with the nodelet's name (as NODELET_FATAL does) and
 /// rethrows as
 /// std::runtime_error, which makes the manager refuse the load (it keeps running).
 template <typename T, typename Make>
@@ -21,6 +23,7 @@ void startComponent(const std::string& name, std::unique_ptr<T>& out, Make make)
 {
   try
   {
+    const ParamBatch batch(name);  // its configuration in a few XML-RPC calls, not two per parameter
     out = make();
   }
   catch (const std::exception& e)

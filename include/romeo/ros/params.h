@@ -13,6 +13,36 @@
 namespace romeo
 {
 
+/// Parameters in bulk. While a ParamBatch for a namespace exists on a thread, readParam on that thread
+/// answers every parameter under that namespace from one copy of it, fetched with one XML-RPC call on the
+/// first read, instead of asking the master twice per parameter (has, get): starting a fleet of a thousand
+/// vehicles is then not a hundred thousand calls. Parameters elsewhere are asked for as before.
+/// startComponent holds one for the nodelet's private namespace while the nodelet starts, so the copy
+/// lives only as long as the nodelet's reading of its configuration. Batches nest (the outer one holds).
+class ParamBatch
+{
+public:
+  explicit ParamBatch(const std::string& ns);
+  ~ParamBatch();
+  ParamBatch(const ParamBatch&) = delete;
+  ParamBatch& operator=(const ParamBatch&) = delete;
+
+  /// The batch of this thread, or null.
+  static ParamBatch* active();
+  /// Whether a resolved parameter name is under the batch's namespace.
+  bool covers(const std::string& key) const;
+  /// The value of a resolved parameter name the batch covers; false when it is absent.
+  bool lookup(const std::string& key, XmlRpc::XmlRpcValue& value);
+  /// XML-RPC calls made so far (0 or 1).
+  int fetches() const { return fetched_ ? 1 : 0; }
+
+private:
+  bool owner_ = false;
+  bool fetched_ = false;
+  std::string ns_;  ///< resolved, no trailing '/'
+  XmlRpc::XmlRpcValue tree_;
+};
+
 /// Reads `name` from nh into value (left untouched when absent); throws ConfigError on a wrong type.
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value);
 void readParam(const ros::NodeHandle& nh, const std::string& name, int& value);
