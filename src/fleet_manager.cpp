@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,11 @@ namespace
 
 using romeo::FleetEntry;
 using romeo::FleetOptions;
+
+double since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 pid_t spawn(const std::vector<std::string>& argv)
 {
@@ -120,17 +127,25 @@ int main(int argc, char** argv)
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
   std::size_t loaded = 0, failed = 0, started = 0;
+  // Where start-up goes (wall seconds per kind of nodelet, and writing the parameters): a debug line.
+  std::map<std::string, double> startup;
+  const auto t_start = std::chrono::steady_clock::now();
   for (const FleetEntry& e : fleet)
   {
     if (!wanted(options, e))
       continue;
+    auto t0 = std::chrono::steady_clock::now();
     romeo::writeVehicleParams(e, options, defaults, robot_description);
+    startup["parameters"] += since(t0);
     const std::string ns = "/romeo" + std::to_string(e.vehicle.id);
     for (const auto& n : romeo::vehicleNodelets())
     {
       if (!enabled(options, e, n.first))
         continue;
-      if (host.load(ns + "/" + n.first, n.second, remap, no_argv))
+      t0 = std::chrono::steady_clock::now();
+      const bool ok = host.load(ns + "/" + n.first, n.second, remap, no_argv);
+      startup[n.first] += since(t0);
+      if (ok)
         ++loaded;
       else
         ++failed;
@@ -164,8 +179,12 @@ int main(int argc, char** argv)
   ros::param::get("/use_sim_time", sim_time);
   if (sim_time)
     loaded += host.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
-  ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers", loaded, failed,
-           children.size());
+  std::string split;
+  for (const auto& kv : startup)
+    split += " " + kv.first + " " + std::to_string(kv.second);
+  ROS_DEBUG("fleet_manager: start-up seconds:%s", split.c_str());
+  ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers, in %.1f s", loaded, failed,
+           children.size(), since(t_start));
 
   ros::spin();
   romeo::StepBarrier::instance().setHelper(nullptr);  // before the pool goes
