@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib message_generation
   std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros urdf rosgraph_msgs tf2_msgs topic_tools)
+  tf2 tf2_ros urdf rosgraph_msgs tf2_msgs topic_tools diagnostic_updater diagnostic_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
@@ -27,7 +27,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES romeo_core romeo_ros
   CATKIN_DEPENDS roscpp nodelet message_runtime std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-                 visualization_msgs tf2 tf2_ros urdf
+                 visualization_msgs tf2 tf2_ros urdf diagnostic_updater diagnostic_msgs
   DEPENDS EIGEN3 OCTOMAP GeographicLib)
 
 set(ROMEO_WARNINGS -Wall -Wextra)
@@ -100,8 +100,11 @@ add_library(romeo_core
   src/core/backoff.cpp
   src/core/device_clock.cpp
   src/core/emulated_port.cpp
+  src/core/line_capture.cpp
   src/core/paced_writer.cpp
   src/core/pseudo_terminal.cpp
+  src/core/replay_line.cpp
+  src/core/serial_line.cpp
   src/core/serial_port.cpp
   src/core/serial_session.cpp)
 target_include_directories(romeo_core PUBLIC include ${EIGEN3_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS}
@@ -124,6 +127,7 @@ add_library(romeo_ros
   src/ros/dcx_emulator.cpp
   src/ros/dcx_publisher.cpp
   src/ros/dead_reckoning.cpp
+  src/ros/diagnostics.cpp
   src/ros/dsp3000_driver.cpp
   src/ros/dsp3000_emulator.cpp
   src/ros/emulated_line.cpp
@@ -238,6 +242,10 @@ foreach(tool scene_to_bt occupancy_to_bt)
   target_link_libraries(${tool} romeo_map_input)
   target_compile_options(${tool} PRIVATE ${ROMEO_WARNINGS})
 endforeach()
+# `rosrun romeo capture_info FILE [--records]`: checks a line capture and prints what it holds.
+add_executable(capture_info src/tools/capture_info.cpp)
+target_link_libraries(capture_info romeo_core)
+target_compile_options(capture_info PRIVATE ${ROMEO_WARNINGS})
 # What the NMEA driver makes of a receiver's capture (`rosrun romeo nmea_fix_dump capture.log`); the
 # corpus check (test/nmea_corpus_check) compares its output with pynmea2's reading of the same logs.
 add_executable(nmea_fix_dump src/tools/nmea_fix_dump.cpp)
@@ -253,7 +261,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS ham_simulator fleet_manager sensor_consumer teleop scene_to_bt occupancy_to_bt caster_benchmark
-  nmea_fix_dump
+  nmea_fix_dump capture_info
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

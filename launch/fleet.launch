@@ -23,6 +23,9 @@
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
+  <!-- s between reports on /diagnostics per nodelet (docs/diagnostics.md); 0: none. While nobody subscribes
+       to /diagnostics nothing is computed, so the default costs a fleet almost nothing. -->
+  <arg name="diagnostic_period" default="1.0"/>
   <arg name="params" default="true"/>            <!-- false: the fleet parameters are already loaded (second manager) -->
   <arg name="consumers" default="false"/>        <!-- benchmark: a romeo/SensorConsumer per vehicle in the manager -->
   <arg name="tally" default="false"/>            <!-- benchmark: /benchmark/consumed per simulated second -->
@@ -60,6 +63,7 @@
     <param name="num_worker_threads" type="int" value="$(arg threads)"/>
     <param name="consumers" value="$(arg consumers)"/>
     <param name="tally" value="$(arg tally)"/>
+    <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
     <rosparam param="ids" subst_value="true">$(arg ids)</rosparam>
     <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>

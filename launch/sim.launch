@@ -24,6 +24,7 @@
   <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
   <arg name="overrides" default=""/>            <!-- {<nodelet>: {<parameter>: value}} YAML over config/*.yaml, e.g. config/seed_timing.yaml -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics (docs/diagnostics.md); 0: none -->
 
   <!-- Before any node starts, so that every node picks it up. -->
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -50,6 +51,7 @@
     <arg name="paths" value="$(arg paths)"/>
     <arg name="overrides" value="$(arg overrides)"/>
     <arg name="ns" value="$(arg ns)"/>
+    <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
   </include>
 
   <!-- Time starts once every nodelet of the vehicle is in the lockstep barrier (so that runs replay). -->

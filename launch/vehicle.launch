@@ -21,10 +21,12 @@
        e.g. $(find romeo)/config/seed_timing.yaml -->
   <arg name="overrides" default=""/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
+  <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics; 0: none -->
 
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
     <param name="frame_prefix" value="$(arg ns)"/>
+    <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
 
     <node pkg="nodelet" type="nodelet" name="motion" args="load romeo/MotionSimulator $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>

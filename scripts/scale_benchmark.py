@@ -10,7 +10,10 @@ Consumers read every value of scan, sonar/<i>, gps/fix, gyro, odom and dcx and c
 simulated time; the benchmark checks that every second delivered exactly what the configuration says.
 For each size, mode and requested real-time factor it prints the achieved real-time factor, messages and
 range values delivered per simulated second, the CPU of the simulation and of the external consumer, the
-CPU per vehicle and simulated second, the memory and the start-up time. Not a test: it prints figures.
+CPU per vehicle and simulated second, the memory and the start-up time. --diagnostics off|idle|listened:
+diagnostic_period 0, the default (nobody subscribes to /diagnostics), or the default with this script
+subscribed to /diagnostics (every component then fills and publishes its statuses once a second; the
+statuses received per wall second are printed). Not a test: it prints figures.
 Run it through scripts/scale_benchmark."""
 import argparse
 import math
@@ -118,6 +121,24 @@ def tree_usage(root, stats=None):
     return cpu, rss
 
 
+class DiagnosticsWatch:
+    """Subscribes to /diagnostics (so every component reports) and counts the statuses."""
+
+    def __init__(self, rospy):
+        from diagnostic_msgs.msg import DiagnosticArray
+        self.statuses = 0
+        self.lock = threading.Lock()
+        self.sub = rospy.Subscriber("/diagnostics", DiagnosticArray, self.cb, queue_size=1000)
+
+    def cb(self, msg):
+        with self.lock:
+            self.statuses += len(msg.status)
+
+    def count(self):
+        with self.lock:
+            return self.statuses
+
+
 class Seconds:
     """The completed simulated seconds published on a romeo/ConsumedSecond topic."""
 
@@ -180,7 +201,8 @@ def run(n, mode, factor, args, port):
         with open(log, "w") as out:
             launch = subprocess.Popen(
                 ["roslaunch", "-p", str(port), "romeo", "fleet.launch", f"fleet:={path}", "use_sim_time:=true",
-                 f"real_time_factor:={factor}", "world_markers:=false", f"threads:={args.threads}"] + flags,
+                 f"real_time_factor:={factor}", "world_markers:=false", f"threads:={args.threads}",
+                 f"diagnostic_period:={0.0 if args.diagnostics == 'off' else 1.0}"] + flags,
                 env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
         consumer = None
         try:
@@ -198,6 +220,7 @@ def run(n, mode, factor, args, port):
                 if launch.poll() is not None or time.time() > deadline:
                     return "the fleet was not loaded"
                 time.sleep(0.2)
+            diag = DiagnosticsWatch(rospy) if args.diagnostics == "listened" else None
             seconds = Seconds(rospy, "/benchmark/consumed")
             delivered = Seconds(rospy, "/benchmark/external/consumed") if mode == "external" else seconds
             if mode == "external":
@@ -238,6 +261,7 @@ def run(n, mode, factor, args, port):
                 stats = proc_table()
             watched = descendants(launch.pid, stats) + (descendants(consumer.pid, stats) if consumer else [])
             d0 = demand(watched)
+            g0 = diag.count() if diag else 0
             w0 = time.time()
             c0, _ = tree_usage(launch.pid, stats)
             k0, _ = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
@@ -254,6 +278,7 @@ def run(n, mode, factor, args, port):
             stats = proc_table()
             w1 = time.time()
             d1 = demand(watched)
+            g1 = diag.count() if diag else 0
             c1, rss = tree_usage(launch.pid, stats)
             k1, krss = tree_usage(consumer.pid, stats) if consumer else (0.0, 0)
             time.sleep(0.3)  # the second in progress at w1 completes shortly after
@@ -268,6 +293,8 @@ def run(n, mode, factor, args, port):
             res["demand"] = 100.0 * (d1 - d0) / (w1 - w0)
             res["us_per_vs"] = 1e6 * ((c1 - c0) + (k1 - k0)) / (n * sim) if sim > 0 else float("nan")
             res["mib"] = (rss + krss) / 2**20
+            if diag:
+                res["statuses"] = (g1 - g0) / (w1 - w0)
             # Delivered: every whole second that started and ended inside the window (an external consumer
             # may trail the simulation: give it a moment to report them).
             wanted = set(range(math.ceil(s0), math.floor(s1)))
@@ -328,7 +355,8 @@ def fmt(res, n, mode):
     else:
         delivered = f"{'?':>10} {'?':>11} {'no data':>8}"
     return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} {res['demand']:>6.0f} "
-            f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"), want_msgs, want_ranges
+            f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"
+            + (f" {res['statuses']:>10.0f}" if "statuses" in res else "")), want_msgs, want_ranges
 
 
 def main():
@@ -344,6 +372,9 @@ def main():
     p.add_argument("--profile", metavar="DIR", help="also record each run with perf (into DIR) and print where "
                    "the CPU goes, per component (scripts/profile_split.py)")
     p.add_argument("--profile-hz", type=int, default=499, help="perf sampling rate")
+    p.add_argument("--diagnostics", default="idle", choices=("off", "idle", "listened"),
+                   help="off: diagnostic_period 0; idle: the default, nobody listens; listened: this script "
+                        "subscribes to /diagnostics")
     args = p.parse_args()
     sizes = [int(s) for s in args.sizes.split(",")]
     modes = args.consumers.split(",")
@@ -359,14 +390,15 @@ def main():
     print(f"per vehicle: laser {exp['scans']:g} Hz x {exp['scan_ranges'] / exp['scans']:g} beams, "
           f"{exp['sonar_ranges'] / 10:g} sonars at 10 Hz, GPS {exp['fixes']:g} Hz, gyro {exp['gyros']:g} Hz, "
           f"odometry and DCX {exp['dcxs']:g} Hz, physics 100 Hz, link frames (romeo/JointTf); manager threads "
-          f"{args.threads}")
+          f"{args.threads}; diagnostics {args.diagnostics}")
     print("columns: achieved real-time factor; messages and range values delivered per simulated second "
           "(checked against the configuration every second); CPU % of one core of the launch (manager, master, "
           "rosout) and of the external consumer; CPU they wanted (ran or waited to run: on a busy machine, what "
           "they would have used); CPU us per vehicle and simulated second (both); resident MiB (both); seconds "
           "from roslaunch to simulated time starting")
     print(f"{'vehicles':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
-          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}")
+          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}"
+          + (f" {'statuses/s':>10}" if args.diagnostics == "listened" else ""))
     port = 11611
     profiles = []
     if args.profile:
@@ -408,6 +440,7 @@ if __name__ == "__main__":
         parser.add_argument("--consumer-queue", type=int, default=10000)
         parser.add_argument("--profile")
         parser.add_argument("--profile-hz", type=int, default=499)
+        parser.add_argument("--diagnostics", default="idle")
         a = parser.parse_args(sys.argv[6:])
         res = run(int(n), mode, float(factor), a, int(port))
         if isinstance(res, dict) and "profile" in res:

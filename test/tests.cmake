@@ -50,9 +50,11 @@ catkin_run_tests_target(nmea corpus nmea-corpus.xml
   COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/nmea_corpus_check --dump $<TARGET_FILE:nmea_fix_dump> --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/nmea-corpus.xml"
   DEPENDENCIES nmea_fix_dump)
 
-# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection (no master) ---
+# --- serial lines without hardware: ports, pseudo-terminals, pacing, reconnection, captures and replay
+# (no master) ---
 catkin_add_gtest(romeo_serial_tests
   test/core/test_emulated_port.cpp
+  test/core/test_line_capture.cpp
   test/core/test_line_timing.cpp
   test/core/test_paced_writer.cpp)
 target_link_libraries(romeo_serial_tests romeo_core gtest_main)
@@ -98,13 +100,15 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gnss_gyro_drive sensor_restart path_recorder teleop
           fleet_see_each_other bad_fleet determinism sim_time two_managers benchmark_consumers numbered_publisher param_batch
-          hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro)
+          hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro
+          hil_diagnostics sim_diagnostics hil_replay)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 target_compile_definitions(test_bad_fleet PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
+target_compile_definitions(test_hil_replay PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 target_compile_definitions(test_determinism PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 add_dependencies(test_determinism fleet_manager)
 target_compile_definitions(test_two_managers PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")

@@ -110,6 +110,9 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
   readParam(pnh, "robot_state_publisher", o.robot_state_publisher);
   readParam(pnh, "consumers", o.consumers);
   readParam(pnh, "tally", o.tally);
+  readParam(pnh, "diagnostic_period", o.diagnostic_period);
+  if (o.diagnostic_period != 0.0)
+    requireInRange("diagnostic_period", o.diagnostic_period, 0.1, 60.0);
   XmlRpcValue ids;
   if (pnh.getParam("ids", ids))
   {
@@ -136,6 +139,7 @@ void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue 
   XmlRpcValue tree;
   tree["robot_description"] = robot_description;
   tree["frame_prefix"] = base.substr(1);
+  tree["diagnostic_period"] = o.diagnostic_period;
   for (const auto& n : vehicleNodelets())
   {
     XmlRpcValue p = defaults.hasMember(n.first) ? defaults[n.first] : XmlRpcValue();

@@ -2,12 +2,14 @@
 // bit-identical message streams on every topic: each stream (topic and publisher; /tf per child frame)
 // is compared message by message, byte for byte, up to a cut-off time. And what a subscriber receives
 // does not depend on who else listens or since when: a run recorded late and on a subset of the topics
-// receives the same bytes as the run recorded in full from the start.
+// receives the same bytes as the run recorded in full from the start. The first run also listens to
+// /diagnostics (wall-time health reports, filled only while someone listens): the streams must not care.
 #include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/serialization.h>
 #include <rosgraph_msgs/Clock.h>
@@ -79,9 +81,11 @@ struct Plan
   std::vector<std::string> topics;  // besides /tf, /tf_static and /clock
   bool tf = true;
   double subscribe_at = 0.0;        // s of simulated time; 0: before time starts (and wait for every connection)
+  bool diagnostics = false;         // also subscribe to /diagnostics
 };
 
-Streams record(const Plan& plan)
+/// *statuses counts the diagnostic statuses that arrived (Plan::diagnostics).
+Streams record(const Plan& plan, std::size_t* statuses = nullptr)
 {
   Streams streams;
   const std::string fleet = std::string(ROMEO_TEST_DATA) + "/fleet/determinism.yaml";
@@ -112,6 +116,12 @@ Streams record(const Plan& plan)
                 streams[std::string(topic) + "|" + e.getPublisherName() + "|" + tf.child_frame_id].push_back(
                     Stamped{ tf.header.stamp.toSec(), serialize(tf) });
             }));
+    if (plan.diagnostics)
+      subs.push_back(nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+          "/diagnostics", 1000, [statuses](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+            if (statuses)
+              *statuses += m->status.size();
+          }));
   };
   // /clock first, always: the late recording needs the time to know when to subscribe.
   clock_sub = nh.subscribe<rosgraph_msgs::Clock>("/clock", 100000, [&](const rosgraph_msgs::Clock::ConstPtr& c) {
@@ -131,7 +141,8 @@ Streams record(const Plan& plan)
         {
           const bool known = std::count(all.begin(), all.end(), t.name) > 0;
           found += known;
-          if (!known && t.name != "/clock" && t.name != "/tf" && t.name != "/tf_static" && t.name.rfind("/rosout", 0) != 0)
+          if (!known && t.name != "/clock" && t.name != "/tf" && t.name != "/tf_static" && t.name != "/diagnostics" &&
+              t.name.rfind("/rosout", 0) != 0)
             extra.push_back(t.name);
         }
         return found == all.size();
@@ -224,10 +235,11 @@ void expectSameClock(const std::vector<Stamped>& a, const std::vector<Stamped>& 
   EXPECT_GE(matched, 0.98 * std::max(n, by_stamp.size())) << "/clock: " << n << " and " << by_stamp.size() << " messages";
 }
 
-// The run every comparison starts from: every topic, subscribed before time starts.
+// The run every comparison starts from: every topic, subscribed before time starts, and /diagnostics.
+std::size_t g_full_run_statuses = 0;
 const Streams& fullRun()
 {
-  static const Streams streams = record(Plan{ everyTopic(), true, 0.0 });
+  static const Streams streams = record(Plan{ everyTopic(), true, 0.0, true }, &g_full_run_statuses);
   return streams;
 }
 
@@ -236,6 +248,7 @@ TEST(Determinism, TwoRunsPublishBitIdenticalStreams)
   const Streams& a = fullRun();
   const Streams b = record(Plan{ everyTopic(), true, 0.0 });
   ASSERT_FALSE(a.empty());
+  EXPECT_GT(g_full_run_statuses, 50u) << "the first run's diagnostics were not running";
   std::size_t compared = 0, streams = 0;
   for (const auto& kv : a)
   {

@@ -35,6 +35,7 @@ struct FleetOptions
   bool robot_state_publisher = true;
   bool consumers = false;        ///< benchmark: a romeo/SensorConsumer per vehicle and the tally
   bool tally = false;            ///< benchmark: romeo/ConsumerTally alone (nothing consumed)
+  double diagnostic_period = 1.0;  ///< s between reports on /diagnostics, set per vehicle; 0: none
   std::vector<int> ids;          ///< only these vehicles (empty: all), to split a fleet over managers
 };
 
