@@ -20,7 +20,7 @@ find_package(PNG REQUIRED)       # map tools only
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
-add_message_files(FILES DriveCommand.msg DcxState.msg)
+add_message_files(FILES ConsumedSecond.msg DriveCommand.msg DcxState.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -73,6 +73,7 @@ add_library(romeo_core
   src/core/noise/gps_profile.cpp
   src/core/noise/gyro_model.cpp
   # fleet: configuration, registry of vehicles, consumer tally
+  src/core/fleet/consumer_tally.cpp
   src/core/fleet/fleet_config.cpp
   src/core/fleet/fleet_registry.cpp
   # time: lockstep barrier, step grid, sample and device clocks
@@ -139,6 +140,7 @@ add_library(romeo_ros
   src/ros/common/joint_tf.cpp
   src/ros/common/laser_publisher.cpp
   src/ros/common/model_params.cpp
+  src/ros/common/numbered_publisher.cpp
   src/ros/common/odometry_publisher.cpp
   src/ros/common/params.cpp
   src/ros/common/sensor_seed.cpp
@@ -147,6 +149,7 @@ add_library(romeo_ros
   src/ros/common/urdf_mount.cpp
   # simulation: motion, sensor simulators and samplers, clock, fleets
   src/ros/sim/command_player.cpp
+  src/ros/sim/consumer_tally_node.cpp
   src/ros/sim/fleet_spawner.cpp
   src/ros/sim/gps_sampler.cpp
   src/ros/sim/gps_simulator.cpp
@@ -156,11 +159,14 @@ add_library(romeo_ros
   src/ros/sim/laser_sampler.cpp
   src/ros/sim/laser_simulator.cpp
   src/ros/sim/motion_simulator.cpp
+  src/ros/sim/nodelet_host.cpp
+  src/ros/sim/sensor_consumer.cpp
   src/ros/sim/sim_clock.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp
   src/ros/sim/truth_feed.cpp
   src/ros/sim/truth_state.cpp
+  src/ros/sim/worker_pool.cpp
   src/ros/sim/world_params.cpp
   # hardware drivers (serial ports)
   src/ros/hw/dcx_driver.cpp
@@ -188,11 +194,13 @@ add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORT
 add_library(romeo_nodelets
   # simulation
   src/nodelets/sim/command_player_nodelet.cpp
+  src/nodelets/sim/consumer_tally_nodelet.cpp
   src/nodelets/sim/gps_simulator_nodelet.cpp
   src/nodelets/sim/ground_truth_tf_nodelet.cpp
   src/nodelets/sim/gyro_simulator_nodelet.cpp
   src/nodelets/sim/laser_simulator_nodelet.cpp
   src/nodelets/sim/motion_simulator_nodelet.cpp
+  src/nodelets/sim/sensor_consumer_nodelet.cpp
   src/nodelets/sim/sim_clock_nodelet.cpp
   src/nodelets/sim/sonar_simulator_nodelet.cpp
   # shared by simulation and hardware
@@ -224,6 +232,11 @@ target_compile_options(ham_simulator PRIVATE ${ROMEO_WARNINGS})
 add_executable(fleet_manager src/fleet_manager.cpp)
 target_link_libraries(fleet_manager romeo_ros)
 target_compile_options(fleet_manager PRIVATE ${ROMEO_WARNINGS})
+
+# The scale benchmark's external consumer (`rosrun romeo sensor_consumer`).
+add_executable(sensor_consumer src/sensor_consumer.cpp)
+target_link_libraries(sensor_consumer romeo_ros)
+target_compile_options(sensor_consumer PRIVATE ${ROMEO_WARNINGS})
 
 # Keyboard teleop (`rosrun romeo teleop`): the terminal handling lives with the program, not in a library.
 add_executable(teleop src/teleop/teleop.cpp src/teleop/raw_terminal.cpp)
@@ -264,7 +277,8 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager teleop scene_to_bt occupancy_to_bt caster_benchmark nmea_fix_dump capture_info
+install(TARGETS ham_simulator fleet_manager sensor_consumer teleop scene_to_bt occupancy_to_bt caster_benchmark
+  nmea_fix_dump capture_info
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

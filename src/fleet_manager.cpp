@@ -2,12 +2,15 @@
 // anything starts (a bad entry: one FATAL line naming it, exit 1), then loads every vehicle's nodelets
 // into this process (one world, one lockstep barrier, one registry of bodies), the link frames
 // (romeo/JointTf, or a robot_state_publisher process each when asked), the world markers, and with
-// use_sim_time the clock, last, so time starts once all are in.
+// use_sim_time the clock, last, so time starts once all are in. For benchmarks (scripts/scale_benchmark) it
+// also loads a romeo/SensorConsumer per vehicle (~consumers) and the fleet's romeo/ConsumerTally.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,13 +18,20 @@
 #include <ros/ros.h>
 
 #include "romeo/core/common/config_check.h"
+#include "romeo/core/time/step_barrier.h"
 #include "romeo/ros/sim/fleet_spawner.h"
+#include "romeo/ros/sim/nodelet_host.h"
 
 namespace
 {
 
 using romeo::FleetEntry;
 using romeo::FleetOptions;
+
+double since(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 pid_t spawn(const std::vector<std::string>& argv)
 {
@@ -107,21 +117,45 @@ int main(int argc, char** argv)
   }
 
   nodelet::Loader loader(pnh);  // this process is the manager: ~load_nodelet etc. for anyone else
+  // The fleet itself runs on a worker pool of its own (nodelet_host.h), which the lockstep clock helps
+  // with while it waits for the fleet.
+  int threads = 2;
+  pnh.param("num_worker_threads", threads, threads);
+  romeo::NodeletHost host(static_cast<std::size_t>(std::max(1, threads)));
+  romeo::StepBarrier::instance().setHelper([&host] { return host.pool().helpOnce(); });
   const nodelet::M_string remap;
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
-  std::size_t loaded = 0, failed = 0;
+  std::size_t loaded = 0, failed = 0, started = 0;
+  // Where start-up goes (wall seconds per kind of nodelet, and writing the parameters): a debug line.
+  std::map<std::string, double> startup;
+  const auto t_start = std::chrono::steady_clock::now();
   for (const FleetEntry& e : fleet)
   {
     if (!wanted(options, e))
       continue;
+    auto t0 = std::chrono::steady_clock::now();
     romeo::writeVehicleParams(e, options, defaults, robot_description);
+    startup["parameters"] += since(t0);
     const std::string ns = "/romeo" + std::to_string(e.vehicle.id);
     for (const auto& n : romeo::vehicleNodelets())
     {
       if (!enabled(options, e, n.first))
         continue;
-      if (loader.load(ns + "/" + n.first, n.second, remap, no_argv))
+      t0 = std::chrono::steady_clock::now();
+      const bool ok = host.load(ns + "/" + n.first, n.second, remap, no_argv);
+      startup[n.first] += since(t0);
+      if (ok)
+        ++loaded;
+      else
+        ++failed;
+    }
+    ++started;
+    if (options.consumers)
+    {
+      // Every vehicle's count goes to the one tally of the manager.
+      const nodelet::M_string to_tally = { { ns + "/vehicle_counts", "/benchmark/vehicle_counts" } };
+      if (host.load(ns + "/consumer", "romeo/SensorConsumer", to_tally, no_argv))
         ++loaded;
       else
         ++failed;
@@ -131,19 +165,29 @@ int main(int argc, char** argv)
                                  "__name:=robot_state_publisher", "_tf_prefix:=" + ns.substr(1),
                                  "_publish_frequency:=100.0" }));
   }
+  if (options.consumers || options.tally)
+  {
+    ros::param::set("/benchmark/tally/vehicles", options.consumers ? static_cast<int>(started) : 0);
+    loaded += host.load("/benchmark/tally", "romeo/ConsumerTally", remap, no_argv) ? 1 : 0;
+  }
   if (options.world_markers)
   {
     ros::param::set("/world_markers/world", options.world);
-    loaded += loader.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
+    loaded += host.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
   }
   bool sim_time = false;
   ros::param::get("/use_sim_time", sim_time);
   if (sim_time)
-    loaded += loader.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
-  ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers", loaded, failed,
-           children.size());
+    loaded += host.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
+  std::string split;
+  for (const auto& kv : startup)
+    split += " " + kv.first + " " + std::to_string(kv.second);
+  ROS_DEBUG("fleet_manager: start-up seconds:%s", split.c_str());
+  ROS_INFO("fleet_manager: %zu nodelets loaded, %zu failed, %zu robot_state_publishers, in %.1f s", loaded, failed,
+           children.size(), since(t_start));
 
   ros::spin();
+  romeo::StepBarrier::instance().setHelper(nullptr);  // before the pool goes
   stopChildren(children);
   return 0;
 }

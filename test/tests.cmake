@@ -5,12 +5,14 @@
 catkin_add_gtest(romeo_core_tests
   test/core/test_command_guard.cpp
   test/core/test_config.cpp
+  test/core/test_consumer_tally.cpp
   test/core/test_dcx_sensor.cpp
   test/core/test_fleet_time.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_log_throttle.cpp
   test/core/test_odometry_integrator.cpp
+  test/core/test_registry_index.cpp
   test/core/test_step_grid.cpp
   test/core/test_twist_command.cpp
   test/core/test_vehicle_model.cpp)
@@ -70,6 +72,7 @@ target_compile_options(romeo_serial_tests PRIVATE ${ROMEO_WARNINGS})
 roslaunch_add_file_check(launch)
 
 catkin_add_gtest(romeo_world_tests
+  test/core/test_cast_index.cpp
   test/core/test_occupancy.cpp
   test/core/test_ray_caster.cpp
   test/core/test_ray_caster_edges.cpp
@@ -104,7 +107,7 @@ add_dependencies(romeo_ham_cli_test ham_simulator)
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gps_gyro_drive sensor_restart path_recorder teleop
-          fleet_see_each_other bad_fleet determinism sim_time two_managers
+          fleet_see_each_other bad_fleet determinism sim_time two_managers benchmark_consumers numbered_publisher param_batch
           hil_drive hil_reconnect hw_missing_port cmd_vel seed_timing odometry_without_gyro
           hil_diagnostics sim_diagnostics hil_replay command_schedule)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
@@ -120,6 +123,7 @@ target_compile_definitions(test_two_managers PRIVATE ROMEO_TEST_DATA="${PROJECT_
 add_dependencies(test_two_managers fleet_manager)
 add_dependencies(test_fleet_see_each_other fleet_manager)
 add_dependencies(test_bad_fleet fleet_manager)
+add_dependencies(test_benchmark_consumers fleet_manager sensor_consumer)
 # The teleop runs on the slave side of a pseudo-terminal (forkpty: libutil).
 target_compile_definitions(test_teleop PRIVATE TELEOP_PATH="$<TARGET_FILE:teleop>")
 target_link_libraries(test_teleop util)
@@ -160,7 +164,7 @@ endforeach()
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
-                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_fleet_sonar.cpp
+                 test/ros/test_sensor_messages.cpp test/ros/test_urdf_mount.cpp test/ros/test_fleet_sonar.cpp test/ros/test_worker_pool.cpp
                  test/ros/test_session_logger.cpp)
 target_link_libraries(romeo_ros_unit_tests romeo_ros gtest_main)
 target_compile_definitions(romeo_ros_unit_tests PRIVATE ROMEO_URDF="${PROJECT_SOURCE_DIR}/urdf/romeo.urdf")

@@ -108,6 +108,8 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
   readParam(pnh, "truth_tf", o.truth_tf);
   readParam(pnh, "world_markers", o.world_markers);
   readParam(pnh, "robot_state_publisher", o.robot_state_publisher);
+  readParam(pnh, "consumers", o.consumers);
+  readParam(pnh, "tally", o.tally);
   readParam(pnh, "diagnostic_period", o.diagnostic_period);
   if (o.diagnostic_period != 0.0)
     requireInRange("diagnostic_period", o.diagnostic_period, 0.1, 60.0);
@@ -132,10 +134,12 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
 void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue defaults,
                         const std::string& robot_description)
 {
+  // The vehicle's whole namespace in one call (it replaces what was there: the namespace is the fleet's).
   const std::string base = ns(e.vehicle.id);
-  ros::param::set(base + "/robot_description", robot_description);
-  ros::param::set(base + "/frame_prefix", base.substr(1));
-  ros::param::set(base + "/diagnostic_period", o.diagnostic_period);
+  XmlRpcValue tree;
+  tree["robot_description"] = robot_description;
+  tree["frame_prefix"] = base.substr(1);
+  tree["diagnostic_period"] = o.diagnostic_period;
   for (const auto& n : vehicleNodelets())
   {
     XmlRpcValue p = defaults.hasMember(n.first) ? defaults[n.first] : XmlRpcValue();
@@ -159,8 +163,9 @@ void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue 
       p["world"] = o.world;
     if (n.first == "command_player" && e.commands.valid())
       p["commands"] = e.commands;
-    ros::param::set(base + "/" + n.first, p);
+    tree[n.first] = p;
   }
+  ros::param::set(base, tree);
 }
 
 }  // namespace romeo
