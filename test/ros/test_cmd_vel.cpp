@@ -262,7 +262,10 @@ TEST_F(CmdVel, TeleopTwistKeyboardDrivesIt)
   // m: back and clockwise (angular.z -1): wheels full left, the nose swings right.
   streamTwist(keyboardTwist(m));
   ASSERT_TRUE(waitFor([&] { return std::fabs(yawRate() + 0.5 * kMaxCurvature) < 2e-3; }, 10.0)) << yawRate();
-  EXPECT_NEAR(dcx_.last().curvature, kMaxCurvature, 0.005);
+  // dcx (20 Hz) trails the truth the yaw rate comes from (100 Hz) by up to a control period, in which
+  // the steering lag still moves the curvature by ~0.005: wait for the measurement to get there too.
+  EXPECT_TRUE(waitFor([&] { return std::fabs(dcx_.last().curvature - kMaxCurvature) < 0.005; }, 2.0))
+      << dcx_.last().curvature;
   // k (anything else): stop; and the zero Twist it sends on exit keeps it stopped.
   streamTwist(keyboardTwist(k));
   ASSERT_TRUE(waitFor([&] { return settledAt(0.0, 0.01); }, 12.0)) << speed();
