@@ -55,6 +55,13 @@ public:
 
   ros::NodeHandle& nh() { return nh_; }
   const std::vector<nav_msgs::Odometry::ConstPtr>& truth() const { return truth_.msgs(); }
+  /// m between the first and the last true position: the vehicle drove, so a stale or mistimed fix
+  /// cannot pass compare().
+  double driven() const
+  {
+    return std::hypot(truth().back()->pose.pose.position.x - truth().front()->pose.pose.position.x,
+                      truth().back()->pose.pose.position.y - truth().front()->pose.pose.position.y);
+  }
 
   /// Compares each fix with the true antenna position at its stamp: horizontal distance within
   /// max_horizontal (m); ellipsoidal altitude within 5 σ_up of the emulated receiver's profile; the

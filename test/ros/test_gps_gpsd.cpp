@@ -228,10 +228,7 @@ TEST(GpsdClient, ReportsFixesWithin3mOfTheTruth)
   ASSERT_GE(static_cast<int>(fixes.size()), wanted) << tpv << " TPV reports, " << tpv_3d << " with a 3-D fix:\n"
                                                     << gpsd.log();
   EXPECT_GE(vehicle.compare(fixes, 3.0, "gpsd"), wanted - 2);
-  EXPECT_GT(std::hypot(vehicle.truth().back()->pose.pose.position.x - vehicle.truth().front()->pose.pose.position.x,
-                       vehicle.truth().back()->pose.pose.position.y - vehicle.truth().front()->pose.pose.position.y),
-            3.0)
-      << "the vehicle drove (so a stale or mistimed fix cannot pass)";
+  EXPECT_GT(vehicle.driven(), 3.0) << "the vehicle drove (so a stale or mistimed fix cannot pass)";
 }
 
 }  // namespace

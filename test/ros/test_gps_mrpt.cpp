@@ -72,10 +72,7 @@ TEST(MrptGpsClient, ReportsFixesWithin3mOfTheTruth)
       40.0);
   ASSERT_GE(static_cast<int>(fixes.size()), wanted) << observations << " observations from CGPSInterface";
   EXPECT_GE(vehicle.compare(fixes, 3.0, "MRPT CGPSInterface"), wanted - 2);
-  EXPECT_GT(std::hypot(vehicle.truth().back()->pose.pose.position.x - vehicle.truth().front()->pose.pose.position.x,
-                       vehicle.truth().back()->pose.pose.position.y - vehicle.truth().front()->pose.pose.position.y),
-            3.0)
-      << "the vehicle drove (so a stale or mistimed fix cannot pass)";
+  EXPECT_GT(vehicle.driven(), 3.0) << "the vehicle drove (so a stale or mistimed fix cannot pass)";
 }
 
 }  // namespace
