@@ -26,6 +26,7 @@
   <arg name="laser_replay" default=""/>
   <arg name="sonar_replay" default=""/>
   <arg name="replay_rate" default="1.0"/>
+  <arg name="wait_for_subscribers" default="false"/>  <!-- a replay starts once every topic of its driver has a subscriber -->
   <arg name="capture_name" value="%Y%m%d-%H%M%S.rlc"/>
   <!-- s after start during which a missing port is expected (hil.launch: the emulators are starting) and
        logged as INFO; on the vehicle 0: a missing port is an ERROR at once. -->
@@ -53,6 +54,7 @@
       <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>
       <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_dcx-$(arg capture_name)"/>
       <param if="$(eval dcx_replay != '')" name="replay" value="$(arg dcx_replay)"/>
+      <param if="$(eval dcx_replay != '')" name="wait_for_subscribers" type="bool" value="$(arg wait_for_subscribers)"/>
       <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg dcx_port)"/>
       <param name="baud" type="int" value="$(arg dcx_baud)"/>
@@ -70,6 +72,7 @@
           output="screen">
       <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_gps-$(arg capture_name)"/>
       <param if="$(eval gps_replay != '')" name="replay" value="$(arg gps_replay)"/>
+      <param if="$(eval gps_replay != '')" name="wait_for_subscribers" type="bool" value="$(arg wait_for_subscribers)"/>
       <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg gps_port)"/>
       <param name="baud" type="int" value="$(arg gps_baud)"/>
@@ -82,6 +85,7 @@
       <rosparam file="$(find romeo)/config/gyro.yaml" command="load"/>  <!-- datasheet figures: the variance -->
       <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_gyro-$(arg capture_name)"/>
       <param if="$(eval gyro_replay != '')" name="replay" value="$(arg gyro_replay)"/>
+      <param if="$(eval gyro_replay != '')" name="wait_for_subscribers" type="bool" value="$(arg wait_for_subscribers)"/>
       <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg gyro_port)"/>
       <param name="baud" type="int" value="$(arg gyro_baud)"/>
@@ -93,6 +97,7 @@
           output="screen">
       <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_laser-$(arg capture_name)"/>
       <param if="$(eval laser_replay != '')" name="replay" value="$(arg laser_replay)"/>
+      <param if="$(eval laser_replay != '')" name="wait_for_subscribers" type="bool" value="$(arg wait_for_subscribers)"/>
       <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg laser_port)"/>
       <param name="baud" type="int" value="$(arg laser_baud)"/>
@@ -108,6 +113,7 @@
       <rosparam file="$(find romeo)/config/sonar.yaml" command="load"/>  <!-- count, field of view, ranges -->
       <param if="$(eval capture_dir != '')" name="capture" value="$(arg capture_dir)/$(arg ns)_sonar-$(arg capture_name)"/>
       <param if="$(eval sonar_replay != '')" name="replay" value="$(arg sonar_replay)"/>
+      <param if="$(eval sonar_replay != '')" name="wait_for_subscribers" type="bool" value="$(arg wait_for_subscribers)"/>
       <param name="replay_rate" type="double" value="$(arg replay_rate)"/>
       <param name="port" value="$(arg sonar_port)"/>
       <param name="baud" type="int" value="$(arg sonar_baud)"/>

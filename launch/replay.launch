@@ -13,6 +13,7 @@
   <arg name="laser" default=""/>
   <arg name="sonar" default=""/>
   <arg name="rate" default="1.0"/>  <!-- 1: the captured pace, 2: twice as fast, 0: as fast as possible -->
+  <arg name="wait_for_subscribers" default="false"/>  <!-- true: each driver starts its replay once every topic it publishes has a subscriber (rosbag play's wait-for-subscribers) -->
   <arg name="use_gyro" default="true"/>
   <arg name="odometry" default="true"/>
   <arg name="diagnostic_period" default="1.0"/>
@@ -38,5 +39,6 @@
     <arg name="laser_replay" value="$(arg laser)"/>
     <arg name="sonar_replay" value="$(arg sonar)"/>
     <arg name="replay_rate" value="$(arg rate)"/>
+    <arg name="wait_for_subscribers" value="$(arg wait_for_subscribers)"/>
   </include>
 </launch>

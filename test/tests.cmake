@@ -147,20 +147,10 @@ add_rostest_gtest(test_contract test/ros/contract.test test/ros/test_contract.cp
 target_link_libraries(test_contract romeo_ros)
 add_dependencies(test_contract romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
-# hztest on every sim.launch publisher at its configured rate (topic:rate:tolerance, Hz)
-foreach(spec dcx:20:1 odom:20:1 ground_truth:100:5 joint_states:20:1 scan:10:0.5
-             sonar/0:10:0.5 sonar/1:10:0.5 sonar/2:10:0.5 sonar/3:10:0.5
-             sonar/4:10:0.5 sonar/5:10:0.5 sonar/6:10:0.5 sonar/7:10:0.5
-             gps/fix:5:0.5 gps/vel:5:0.5 gyro:50:2.5
-             path/ground_truth:2:0.3 path/odom:2:0.3 path/gps:2:0.3)
-  string(REPLACE ":" ";" spec ${spec})
-  list(GET spec 0 topic)
-  list(GET spec 1 hz)
-  list(GET spec 2 tolerance)
-  string(REPLACE "/" "_" name ${topic})
-  add_rostest(test/ros/hz.test ARGS topic:=${topic} name:=${name} hz:=${hz} hzerror:=${tolerance}
-              DEPENDENCIES romeo_nodelets)
-endforeach()
+# Every sim.launch publisher at its configured rate, all in one window against one simulator
+add_rostest_gtest(test_rates test/ros/rates.test test/ros/test_rates.cpp)
+target_link_libraries(test_rates romeo_ros)
+add_dependencies(test_rates romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -617,6 +618,71 @@ TEST_F(Replay, ASessionReplaysEverySessionThenFinishes)
   EXPECT_TRUE(session.replay()->finished);
   EXPECT_EQ(session.replay()->write_mismatches, 0u);
   EXPECT_FALSE(session.modemLines());
+}
+
+TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
+{
+  write({ { 0, CaptureKind::Opened, opened(38400) },
+          { 1 * kMs, CaptureKind::Written, "RRR" },
+          { 2 * kMs, CaptureKind::Configured, "" },
+          { 3 * kMs, CaptureKind::Read, "first" } });
+  SerialSessionConfig c = replayConfig(path_);
+  c.wait_for_subscribers = true;
+  Collecting device;
+  EventLog events;
+  std::atomic<int> asked{ 0 };
+  std::atomic<bool> open{ false };
+  SerialSession session(c, device, events.reporter());
+  session.start([&] {
+    ++asked;
+    return open.load();
+  });
+  // Asked over and over, and nothing played meanwhile.
+  ASSERT_TRUE(waitUntil([&] { return asked >= 5; }, 5.0));
+  EXPECT_EQ(device.get(), "");
+  EXPECT_EQ(device.configured, 0);
+  EXPECT_EQ(session.status().state, LineState::Starting);
+  EXPECT_EQ(session.replay()->records_played, 0u);
+  open = true;
+  ASSERT_TRUE(waitUntil([&] { return events.count(SessionEvent::Finished) == 1; }, 5.0)) << events.last();
+  EXPECT_EQ(device.get(), "first");
+
+  // Without wait_for_subscribers the gate is not asked; stop() ends a wait that never opens.
+  {
+    Collecting d2;
+    EventLog e2;
+    std::atomic<int> asked2{ 0 };
+    SerialSession s2(replayConfig(path_), d2, e2.reporter());
+    s2.start([&] {
+      ++asked2;
+      return false;
+    });
+    ASSERT_TRUE(waitUntil([&] { return e2.count(SessionEvent::Finished) == 1; }, 5.0));
+    EXPECT_EQ(asked2, 0);
+  }
+  {
+    Collecting d3;
+    EventLog e3;
+    SerialSession s3(c, d3, e3.reporter());
+    s3.start([] { return false; });
+    const auto t0 = std::chrono::steady_clock::now();
+    s3.stop();
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(1));
+    EXPECT_EQ(d3.get(), "");
+  }
+  // Only a replay waits: on a live port the setting is refused by name.
+  SerialSessionConfig live;
+  live.port = "/dev/ttyUSB0";
+  live.wait_for_subscribers = true;
+  try
+  {
+    live.validate();
+    FAIL();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("wait_for_subscribers"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(Replay, ABadReplayFileStopsTheSessionBeforeItStarts)

@@ -2,7 +2,8 @@
 // driver publishes, the test unplugs every emulated line and plugs it in again (so each capture holds a
 // second session, which this test sees whole, and the SICK start-up finds the sensor at 38400 after an
 // unanswered 9600 request), drives the vehicle while recording every driver topic, and unplugs the lines
-// again. replay.launch then plays the five captures through the same drivers as robot 28, twice as fast:
+// again. replay.launch then plays the five captures through the same drivers as robot 28, twice as fast,
+// each driver waiting until this test subscribes to all its topics (wait_for_subscribers):
 // every topic ends with exactly the messages seen live in the second session, byte for byte once the
 // header (stamp, seq: replay time) and the frame prefix are set aside, after the first session's. The
 // replay drivers report "replay finished" on /diagnostics.
@@ -224,7 +225,7 @@ TEST_F(HilReplay, CapturedLinesReplayToTheSameMessages)
 
   Topics replayed("romeo28");
   const romeo_test::Child child = romeo_test::spawnInGroup(
-      { "roslaunch", "romeo", "replay.launch", "robot_id:=28", "rate:=2", "odometry:=false", "dcx:=" + files["dcx"],
+      { "roslaunch", "romeo", "replay.launch", "robot_id:=28", "rate:=2", "wait_for_subscribers:=true", "odometry:=false", "dcx:=" + files["dcx"],
         "gps:=" + files["gps"], "gyro:=" + files["gyro"], "laser:=" + files["laser"], "sonar:=" + files["sonar"] },
       logDir() + "/hil_replay_launch.out");
   const bool finished = waitFor(
@@ -247,9 +248,10 @@ TEST_F(HilReplay, CapturedLinesReplayToTheSameMessages)
   }
 
   // The same messages: the replay's last ones are the second session's, all of them, in order; before
-  // them come the first session's (which this test saw only in part live). A topic's first few
-  // messages can be published before this test's subscriber is connected to the replaying driver
-  // (nothing latches), so the first session is required over all topics together, not per topic.
+  // them come the first session's (which this test saw only in part live, so the first session is
+  // required over all topics together, not per topic). Without wait_for_subscribers the replay starts
+  // as its driver loads and a subscriber connecting a moment later misses its first messages: with the
+  // back-off of 0.5 s between the sessions, on a loaded machine, some of the second session's too.
   std::size_t live_total = 0, replayed_total = 0;
   for (const auto& s : live.streams)
   {

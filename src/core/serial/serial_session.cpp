@@ -38,6 +38,8 @@ void SerialSessionConfig::validate() const
     throw ConfigError("replay_rate", "must be >= 0 (1: the captured timing, 0: as fast as possible)");
   if (!capture.empty() && !replay.empty())
     throw ConfigError("capture", "cannot record a replay: set either capture or replay");
+  if (wait_for_subscribers && replay.empty())
+    throw ConfigError("wait_for_subscribers", "applies to a replay only (set replay, or leave it false)");
 }
 
 SerialSession::SerialSession(const SerialSessionConfig& config, SerialDevice& device, Reporter reporter)
@@ -116,10 +118,11 @@ void SerialSession::setState(LineState state)
   status_.state = state;
 }
 
-void SerialSession::start()
+void SerialSession::start(std::function<bool()> ready)
 {
   if (thread_.joinable())
     return;
+  ready_ = config_.wait_for_subscribers ? std::move(ready) : std::function<bool()>();
   stop_ = false;
   started_ = Clock::now();
   thread_ = std::thread([this] { run(); });
@@ -196,6 +199,10 @@ void SerialSession::report(SessionEvent event, const std::string& message, doubl
 
 void SerialSession::run()
 {
+  if (ready_)
+    while (!ready_())
+      if (!pause(0.02))
+        return;
   Backoff backoff(config_.backoff);
   while (!stop_)
   {

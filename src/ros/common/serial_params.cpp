@@ -24,6 +24,7 @@ SerialSessionConfig readSerialSessionConfig(const ros::NodeHandle& pnh, int defa
   readParam(pnh, "capture", c.capture);
   readParam(pnh, "replay", c.replay);
   readParam(pnh, "replay_rate", c.replay_rate);
+  readParam(pnh, "wait_for_subscribers", c.wait_for_subscribers);
   c.validate();
   return c;
 }

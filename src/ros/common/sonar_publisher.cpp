@@ -46,6 +46,14 @@ bool SonarPublisher::wanted() const
   return false;
 }
 
+bool SonarPublisher::subscribed() const
+{
+  for (const NumberedPublisher& p : pubs_)
+    if (p.getNumSubscribers() == 0)
+      return false;
+  return true;
+}
+
 void SonarPublisher::skip()
 {
   for (const NumberedPublisher& p : pubs_)

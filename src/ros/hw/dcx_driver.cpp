@@ -27,7 +27,7 @@ DcxDriver::DcxDriver(ros::NodeHandle nh, const DcxDriverConfig& config, const Ro
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "dcx")
 {
   diagnostics_.diagnostics().add("controller", [this](DiagnosticStatus& s) { controllerStatus(s); });
-  session_.start();
+  session_.start([this] { return dcx_publisher_.subscribed() && joints_publisher_.subscribed(); });
   timer_ = nh.createTimer(ros::Duration(config_.motion.control_period), &DcxDriver::controlCb, this);
 }
 

@@ -40,7 +40,7 @@ Dsp3000Driver::Dsp3000Driver(ros::NodeHandle nh, const Dsp3000DriverConfig& conf
   , session_(config.serial, *this, std::ref(logger_))
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "gyro")
 {
-  session_.start();
+  session_.start([this] { return publisher_.subscribed(); });
 }
 
 Dsp3000Driver::~Dsp3000Driver()

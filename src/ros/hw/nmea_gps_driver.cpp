@@ -29,7 +29,7 @@ NmeaGpsDriver::NmeaGpsDriver(ros::NodeHandle nh, const NmeaGpsDriverConfig& conf
   , session_(config.serial, *this, std::ref(logger_))
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "gps/fix")
 {
-  session_.start();
+  session_.start([this] { return publisher_.subscribed(); });
 }
 
 NmeaGpsDriver::~NmeaGpsDriver()

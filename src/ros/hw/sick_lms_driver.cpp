@@ -64,7 +64,7 @@ SickLmsDriver::SickLmsDriver(ros::NodeHandle nh, const SickLmsDriverConfig& conf
   , session_(config.serial, *this, std::ref(logger_))
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "scan")
 {
-  session_.start();
+  session_.start([this] { return publisher_.subscribed(); });
 }
 
 SickLmsDriver::~SickLmsDriver()

@@ -42,7 +42,7 @@ SonarDriver::SonarDriver(ros::NodeHandle nh, const SonarDriverConfig& config, co
   , session_(config.serial, *this, std::ref(logger_))
   , diagnostics_(nh, log_name, session_, config_.serial, config.diagnostics, "sonar")
 {
-  session_.start();
+  session_.start([this] { return publisher_.subscribed(); });
 }
 
 SonarDriver::~SonarDriver()

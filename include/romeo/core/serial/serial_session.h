@@ -51,6 +51,9 @@ struct SerialSessionConfig
   std::string replay;
   /// Replay pace: 1 the captured timing, 2 twice as fast, 0 as fast as the driver reads.
   double replay_rate = 1.0;
+  /// A replay starts only once the gate given to start() opens (the ROS layer's: every topic of the
+  /// driver has a subscriber, as rosbag play --wait-for-subscribers); replay only.
+  bool wait_for_subscribers = false;
 
   /// Throws ConfigError naming the first offending parameter.
   void validate() const;
@@ -137,7 +140,9 @@ public:
   SerialSession(const SerialSession&) = delete;
   SerialSession& operator=(const SerialSession&) = delete;
 
-  void start();
+  /// Starts the thread. With wait_for_subscribers, the first attempt waits until ready() returns true
+  /// (polled every 20 ms, in state Starting; stop() ends the wait).
+  void start(std::function<bool()> ready = {});
   void stop();
   /// Writes to the device from any thread; false (nothing written) while not connected or on error.
   bool write(const std::string& bytes);
@@ -168,6 +173,7 @@ private:
   SerialSessionConfig config_;
   SerialDevice& device_;
   Reporter reporter_;
+  std::function<bool()> ready_;
   std::unique_ptr<CaptureWriter> capture_;  ///< before line_: outlives it
   ReplayLine* replay_ = nullptr;            ///< line_ when replaying
   std::unique_ptr<SerialLine> line_;

@@ -28,6 +28,8 @@ public:
   DcxPublisher(ros::NodeHandle nh, const std::string& frame_id);
 
   void publish(const ros::Time& stamp, const DcxMeasurement& m);
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const { return pub_.getNumSubscribers() > 0; }
 
 private:
   std::string frame_id_;

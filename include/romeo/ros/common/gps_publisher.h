@@ -57,6 +57,8 @@ public:
   /// either; publishing zeros would claim "standing still"). Returns false, publishing nothing, when
   /// publishable(fix) is false (the caller logs it).
   bool publish(const GpsFix& fix);
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const { return fix_pub_.getNumSubscribers() > 0 && vel_pub_.getNumSubscribers() > 0; }
 
 private:
   GpsPublisherConfig config_;

@@ -43,6 +43,8 @@ public:
 
   /// Publishes one sample; returns false, publishing nothing, unless publishable(sample).
   bool publish(const GyroSample& sample);
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const { return pub_.getNumSubscribers() > 0; }
 
 private:
   GyroPublisherConfig config_;

@@ -26,6 +26,8 @@ public:
   JointStatesPublisher(ros::NodeHandle nh, const VehicleConfig& vehicle);
 
   void publish(const ros::Time& stamp, double curvature, const WheelSpin& spin);
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const { return pub_.getNumSubscribers() > 0; }
 
 private:
   VehicleConfig vehicle_;

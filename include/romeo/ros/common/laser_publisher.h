@@ -52,6 +52,8 @@ public:
   void setConfig(const LaserPublisherConfig& config) { config_ = config; }
   /// True when someone subscribes (casters skip the work otherwise).
   bool wanted() const { return pub_.getNumSubscribers() > 0; }
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const { return wanted(); }
   /// A scan not cast because nobody subscribes: counts it as published, as roscpp counts a publish()
   /// without subscribers, so the next scan's header.seq is the one it would have had.
   void skip();

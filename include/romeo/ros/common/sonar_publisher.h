@@ -41,6 +41,8 @@ public:
   /// Publishes one sonar's reading; false (nothing published) for an index outside the ring.
   bool publish(const ros::Time& stamp, std::size_t index, float range);
   std::size_t size() const { return pubs_.size(); }
+  /// Every topic has a subscriber (a replay waiting for its listeners: wait_for_subscribers).
+  bool subscribed() const;
   /// True when anyone subscribes to any sonar (casters skip the work otherwise).
   bool wanted() const;
   /// A firing not cast because nobody subscribes: counts one reading on every sonar as published (as
