@@ -76,6 +76,7 @@ add_library(romeo_core
   src/core/fleet/consumer_tally.cpp
   src/core/fleet/fleet_config.cpp
   src/core/fleet/fleet_registry.cpp
+  src/core/fleet/scene_at.cpp
   # time: lockstep barrier, step grid, sample and device clocks
   src/core/time/device_clock.cpp
   src/core/time/sample_clock.cpp
@@ -139,6 +140,7 @@ add_library(romeo_ros
   src/ros/common/joint_states_publisher.cpp
   src/ros/common/joint_tf.cpp
   src/ros/common/laser_publisher.cpp
+  src/ros/common/manager_context.cpp
   src/ros/common/model_params.cpp
   src/ros/common/numbered_publisher.cpp
   src/ros/common/odometry_publisher.cpp

@@ -19,6 +19,7 @@
 
 #include "romeo/core/common/config_check.h"
 #include "romeo/core/time/step_barrier.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/fleet_spawner.h"
 #include "romeo/ros/sim/nodelet_host.h"
 
@@ -122,7 +123,9 @@ int main(int argc, char** argv)
   int threads = 2;
   pnh.param("num_worker_threads", threads, threads);
   romeo::NodeletHost host(static_cast<std::size_t>(std::max(1, threads)));
-  romeo::StepBarrier::instance().setHelper([&host] { return host.pool().helpOnce(); });
+  // The manager hosted here: its nodelets look the same context up (ros/common/manager_context.h).
+  romeo::StepBarrier& barrier = romeo::managerContext().barrier;
+  barrier.setHelper([&host] { return host.pool().helpOnce(); });
   const nodelet::M_string remap;
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
@@ -187,7 +190,7 @@ int main(int argc, char** argv)
            children.size(), since(t_start));
 
   ros::spin();
-  romeo::StepBarrier::instance().setHelper(nullptr);  // before the pool goes
+  barrier.setHelper(nullptr);  // before the pool goes
   stopChildren(children);
   return 0;
 }

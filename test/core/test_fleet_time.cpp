@@ -18,11 +18,11 @@ namespace romeo
 namespace
 {
 
-// The barrier is a process singleton: each test leaves it as it found it (members removed).
+// Each test has a barrier of its own, as each manager does.
 class StepBarrierTest : public ::testing::Test
 {
 protected:
-  StepBarrier& b_ = StepBarrier::instance();
+  StepBarrier b_;
   std::vector<int> ids_;
   void SetUp() override { b_.setTime(0.0); }
   void TearDown() override
@@ -128,7 +128,7 @@ TEST(FleetRegistry, OthersAtTheTimeOfTheCastStrictlyFromThePast)
   // t_k is NOT the previous state extrapolated: "the newest state (at or before t)", "the latest
   // strictly before t, not moved" and "the latest strictly before t, moved along its arc" give three
   // different poses, millimetres and milliradians apart.
-  FleetRegistry& r = FleetRegistry::instance();
+  FleetRegistry r;
   const int a = r.add(1, Eigen::Vector3d(-0.4, -0.7, 0.0), Eigen::Vector3d(2.2, 0.7, 2.0));
   const int b = r.add(2, Eigen::Vector3d(-0.4, -0.7, 0.0), Eigen::Vector3d(2.2, 0.7, 2.0));
   std::vector<BodyState> posted;
@@ -204,7 +204,7 @@ TEST(FleetRegistry, SonarConesSeeTheOtherVehiclesBodiesNotTheirOwn)
   // Robot 1 at the origin facing +x, robot 2 ahead of it facing +x (its rear face at x = 6 - 0.4) and
   // robot 3 to its left facing -x (its side at y = 4 - 0.7). Bodies only, no world: every echo is a
   // vehicle. Noise off.
-  FleetRegistry& r = FleetRegistry::instance();
+  FleetRegistry r;
   const Eigen::Vector3d lo(-0.4, -0.7, 0.0), hi(2.2, 0.7, 2.0);
   const int h1 = r.add(1, lo, hi), h2 = r.add(2, lo, hi), h3 = r.add(3, lo, hi);
   auto post = [&](int h, double x, double y, double yaw) {

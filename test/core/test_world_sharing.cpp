@@ -1,9 +1,11 @@
-// One world per process, and the world as display cubes.
+// One world per manager (its WorldCache), and the world as display cubes.
 #include <memory>
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include "romeo/core/common/manager_context.h"
+#include "romeo/core/fleet/scene_at.h"
 #include "romeo/core/world/scene.h"
 #include "romeo/core/world/world_cache.h"
 #include "romeo/core/world/world_voxels.h"
@@ -17,27 +19,70 @@ TEST(WorldCache, SharesOneInstancePerFileAndPolicy)
 {
   WorldConfig c;
   c.path = ROMEO_DEFAULT_WORLD;
-  const std::shared_ptr<const World> a = acquireWorld(c), b = acquireWorld(c);
+  WorldCache worlds;
+  const std::shared_ptr<const World> a = worlds.acquire(c), b = worlds.acquire(c);
   EXPECT_EQ(a.get(), b.get());
   WorldConfig occupied = c;
   occupied.caster.unknown_space = UnknownSpace::Occupied;
-  EXPECT_NE(acquireWorld(occupied).get(), a.get());
+  EXPECT_NE(worlds.acquire(occupied).get(), a.get());
+  // Another manager's cache loads its own copy.
+  WorldCache other;
+  EXPECT_NE(other.acquire(c).get(), a.get());
 }
 
 TEST(WorldCache, FailedLoadsAreReportedAndNotCached)
 {
   WorldConfig c;
   c.path = "/nonexistent/romeo_world.bt";
-  EXPECT_THROW(acquireWorld(c), WorldError);
-  EXPECT_THROW(acquireWorld(c), WorldError);
+  WorldCache worlds;
+  EXPECT_THROW(worlds.acquire(c), WorldError);
+  EXPECT_THROW(worlds.acquire(c), WorldError);
   try
   {
-    acquireWorld(c);
+    worlds.acquire(c);
   }
   catch (const WorldError& e)
   {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/romeo_world.bt"), std::string::npos);
   }
+}
+
+TEST(ManagerContext, TwoManagersShareNothing)
+{
+  // A wall at x = 7 and, in manager A, robot 2 parked at x = 4 (its rear face at x = 3.6), facing +x.
+  Scene scene;
+  scene.bounds_min = Eigen::Vector3d(-10, -10, -0.8);
+  scene.bounds_max = Eigen::Vector3d(10, 10, 4);
+  scene.ground.enabled = false;
+  BoxPrimitive wall;
+  wall.center = Eigen::Vector2d(7.5, 0.0);
+  wall.size = Eigen::Vector3d(1.0, 20.0, 3.0);
+  scene.boxes.push_back(wall);
+  const World world(std::shared_ptr<const octomap::OcTree>(buildOcTree(scene)), RayCasterConfig());
+  ManagerContext a, b;
+  const Eigen::Vector3d lo(-0.4, -0.7, 0.0), hi(2.2, 0.7, 2.0);
+  BodyState parked;
+  parked.t = 0.0;
+  parked.world_from_base = Eigen::Translation3d(4.0, 0.0, 0.0) * Eigen::Isometry3d::Identity();
+  a.fleet.post(a.fleet.add(2, lo, hi), parked);
+
+  // Robot 1 at the origin casts along +x at t = 0.1 in each manager: A's scene holds robot 2, B's only
+  // the wall; robot 2 itself does not see its own body.
+  const Eigen::Vector3d origin(0.0, 0.0, 1.0), ahead = Eigen::Vector3d::UnitX();
+  const SurfaceHit in_a = sceneAt(world, a.fleet, 0.1, 1, origin, 20.0).cast(origin, ahead, 20.0);
+  const SurfaceHit in_b = sceneAt(world, b.fleet, 0.1, 1, origin, 20.0).cast(origin, ahead, 20.0);
+  ASSERT_TRUE(in_a.hit && in_b.hit);
+  EXPECT_NEAR(in_a.range, 3.6, 1e-9);
+  EXPECT_NEAR(in_b.range, 7.0, world.caster().resolution() + 1e-9);
+  EXPECT_EQ(sceneAt(world, a.fleet, 0.1, 2, origin, 20.0).bodies().size(), 0u);
+  EXPECT_EQ(b.fleet.size(), 0u);
+
+  // A member of A's barrier does not exist for B's clock.
+  a.barrier.join("motion", StepBarrier::Role::Producer, "/romeo2");
+  EXPECT_EQ(a.barrier.size(), 1u);
+  EXPECT_EQ(b.barrier.size(), 0u);
+  EXPECT_FALSE(a.barrier.clear(1.0, 0.1));
+  EXPECT_TRUE(b.barrier.clear(1.0, 0.1));
 }
 
 TEST(WorldVoxels, DecimationKeepsEveryObstacleUnderTheCap)

@@ -7,6 +7,10 @@
 - hardware_needs_no_simulator: the drivers (ros/hw, nodelets/hw) reach no simulation-only header
   (simulators, emulators, the lockstep barrier, the fleet), directly or through other headers.
 - cites_only_itself: no file cites a document outside the repository.
+- no_process_singletons: nothing keeps a process-wide world, fleet registry or lockstep barrier (a
+  `static` of those types, or an `instance()` of them); the one ManagerContext of a manager is looked up
+  (managerContext()) only by the nodelets and the process hosting them (src/fleet_manager.cpp), which
+  hand it on by reference.
 
 Usage: check_tree.py [--root DIR] [--junit FILE]; exits 1 if a rule is broken, naming file and line.
 """
@@ -115,7 +119,32 @@ def cites_only_itself(root):
     return bad
 
 
-RULES = [core_is_ros_free, layers_point_down, hardware_needs_no_simulator, cites_only_itself]
+SHARED_TYPES = r'(World|WorldCache|FleetRegistry|StepBarrier|ManagerContext)'
+SINGLETON = re.compile(r'\bstatic\s+(const\s+)?(romeo::)?%s\b|\b%s::instance\s*\(' % (SHARED_TYPES, SHARED_TYPES))
+CONTEXT_LOOKUP = re.compile(r'\bmanagerContext\s*\(\s*\)')
+CONTEXT_HOME = 'src/ros/common/manager_context.cpp'
+
+
+def no_process_singletons(root):
+    bad = []
+    for p in files_under(root, 'include', 'src'):
+        r = rel(root, p)
+        if not r.endswith(('.h', '.cpp')) or r == CONTEXT_HOME:
+            continue
+        lookup_allowed = r.startswith('src/nodelets/') or r == 'src/fleet_manager.cpp' or \
+            r == 'include/romeo/ros/common/manager_context.h'
+        with open(p, encoding='utf-8', errors='replace') as f:
+            for no, line in enumerate(f, 1):
+                code = line.split('//')[0]
+                if SINGLETON.search(code):
+                    bad.append('%s:%d keeps a process-wide instance: %s' % (r, no, line.strip()[:100]))
+                if CONTEXT_LOOKUP.search(code) and not lookup_allowed:
+                    bad.append('%s:%d looks the manager context up below the nodelets (take it by reference): %s'
+                               % (r, no, line.strip()[:100]))
+    return bad
+
+
+RULES = [core_is_ros_free, layers_point_down, hardware_needs_no_simulator, cites_only_itself, no_process_singletons]
 
 
 def main():

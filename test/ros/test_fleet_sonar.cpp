@@ -36,7 +36,7 @@ TEST(SonarSampler, SeesTheOtherVehiclesBodyNotItsOwn)
 
   // The URDF body box (base_link), as the fleet spawner registers it.
   const Eigen::Vector3d lo(-0.4, -0.7, 0.0), hi(2.2, 0.7, 2.0);
-  FleetRegistry& r = FleetRegistry::instance();
+  FleetRegistry r;
   const int own = r.add(41, lo, hi), other = r.add(42, lo, hi);
   BodyState me, it;
   me.world_from_base = pose(0.0, 0.0, 0.0, 0.0);
@@ -47,7 +47,7 @@ TEST(SonarSampler, SeesTheOtherVehiclesBodyNotItsOwn)
   SonarConfig c;
   c.noise_base = c.noise_fraction = 0.0;
   // Front sonar inside this vehicle's own box (which reaches x = 2.2), rear sonar facing the open street.
-  SonarSampler model(c, 5, world, { pose(2.1, 0.0, 0.45, 0.0), pose(-0.35, 0.0, 0.45, M_PI) }, 41, "test");
+  SonarSampler model(c, 5, world, r, { pose(2.1, 0.0, 0.45, 0.0), pose(-0.35, 0.0, 0.45, M_PI) }, 41, "test");
   TruthState truth;
   truth.world_from_base = me.world_from_base;
   std::vector<float> ranges;

@@ -24,12 +24,6 @@ std::int64_t cellOf(double v)
 }
 }  // namespace
 
-FleetRegistry& FleetRegistry::instance()
-{
-  static FleetRegistry registry;
-  return registry;
-}
-
 FleetRegistry::~FleetRegistry() = default;
 
 std::size_t FleetRegistry::Body::latestBefore(double limit, bool strict) const

@@ -7,12 +7,6 @@
 namespace romeo
 {
 
-StepBarrier& StepBarrier::instance()
-{
-  static StepBarrier barrier;
-  return barrier;
-}
-
 double StepBarrier::thresholdLocked(const Member& m) const
 {
   // Producers must have finished the target step; consumers of a group with producers may trail it by

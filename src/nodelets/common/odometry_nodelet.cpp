@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/common/odometry_publisher.h"
 
 namespace romeo
@@ -16,7 +17,8 @@ class OdometryNodelet : public nodelet::Nodelet
   {
     startComponent(getName(), impl_, [this] {
       return std::make_unique<OdometryPublisher>(getNodeHandle(), readOdometryPublisherConfig(getPrivateNodeHandle()),
-                                             RobotFrames::read(getPrivateNodeHandle()), getName());
+                                                 RobotFrames::read(getPrivateNodeHandle()), managerContext().barrier,
+                                                 getName());
     });
   }
   std::unique_ptr<OdometryPublisher> impl_;

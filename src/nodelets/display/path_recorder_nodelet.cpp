@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/display/path_recorder.h"
 
 namespace romeo
@@ -15,7 +16,7 @@ class PathRecorderNodelet : public nodelet::Nodelet
   void onInit() override
   {
     startComponent(getName(), impl_, [this] {
-      return std::make_unique<PathRecorder>(getNodeHandle(), readPathRecorderConfig(getPrivateNodeHandle()));
+      return std::make_unique<PathRecorder>(getNodeHandle(), managerContext(), readPathRecorderConfig(getPrivateNodeHandle()));
     });
   }
   std::unique_ptr<PathRecorder> impl_;

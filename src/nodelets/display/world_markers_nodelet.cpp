@@ -4,8 +4,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/core/world/world_cache.h"
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/display/world_markers.h"
 
 namespace romeo
@@ -17,7 +17,7 @@ class WorldMarkersNodelet : public nodelet::Nodelet
   {
     startComponent(getName(), impl_, [this] {
       const WorldMarkersConfig config = readWorldMarkersConfig(getPrivateNodeHandle());
-      return std::make_unique<WorldMarkers>(getNodeHandle(), config, acquireWorld(config.world), getName());
+      return std::make_unique<WorldMarkers>(getNodeHandle(), config, managerContext().worlds.acquire(config.world), getName());
     });
   }
   std::unique_ptr<WorldMarkers> impl_;

@@ -6,8 +6,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/core/world/world_cache.h"
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/emu/sick_lms_emulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -21,7 +21,7 @@ class SickLmsEmulatorNodelet : public nodelet::Nodelet
     startComponent(getName(), impl_, [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SickLmsEmulatorConfig config = readSickLmsEmulatorConfig(pnh);
-      return std::make_unique<SickLmsEmulator>(getNodeHandle(), pnh, config, acquireWorld(config.laser.world),
+      return std::make_unique<SickLmsEmulator>(getNodeHandle(), pnh, managerContext(), config,
                                                readMount(pnh, "base_link", config.laser.link), getName());
     });
   }

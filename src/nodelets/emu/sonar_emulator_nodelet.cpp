@@ -6,8 +6,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/core/world/world_cache.h"
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/emu/sonar_emulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -24,8 +24,8 @@ class SonarEmulatorNodelet : public nodelet::Nodelet
       std::vector<Eigen::Isometry3d> mounts;
       for (int i = 0; i < config.sonar.count; ++i)
         mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
-      return std::make_unique<SonarEmulator>(getNodeHandle(), pnh, config, acquireWorld(config.sonar.world),
-                                             std::move(mounts), getName());
+      return std::make_unique<SonarEmulator>(getNodeHandle(), pnh, managerContext(), config, std::move(mounts),
+                                             getName());
     });
   }
   std::unique_ptr<SonarEmulator> impl_;

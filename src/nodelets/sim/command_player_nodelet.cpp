@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/command_player.h"
 #include "romeo/ros/common/params.h"
 
@@ -19,7 +20,7 @@ class CommandPlayerNodelet : public nodelet::Nodelet
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       int robot_id = 0;
       readParam(pnh, "robot_id", robot_id);
-      return std::make_unique<CommandPlayer>(getNodeHandle(), readCommandScriptConfig(pnh), robot_id, getName());
+      return std::make_unique<CommandPlayer>(getNodeHandle(), managerContext(), readCommandScriptConfig(pnh), robot_id, getName());
     });
   }
   std::unique_ptr<CommandPlayer> impl_;

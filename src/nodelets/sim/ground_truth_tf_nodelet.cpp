@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/ground_truth_tf.h"
 #include "romeo/ros/common/params.h"
 
@@ -19,7 +20,7 @@ class GroundTruthTfNodelet : public nodelet::Nodelet
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       int robot_id = 0;
       readParam(pnh, "robot_id", robot_id);
-      return std::make_unique<GroundTruthTf>(getNodeHandle(), robot_id, RobotFrames::read(pnh).world, getName());
+      return std::make_unique<GroundTruthTf>(getNodeHandle(), managerContext(), robot_id, RobotFrames::read(pnh).world, getName());
     });
   }
   std::unique_ptr<GroundTruthTf> impl_;

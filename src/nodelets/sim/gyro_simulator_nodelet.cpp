@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/gyro_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -17,7 +18,7 @@ class GyroSimulatorNodelet : public nodelet::Nodelet
   {
     startComponent(getName(), impl_, [this] {
       const GyroSimulatorConfig config = readGyroSimulatorConfig(getPrivateNodeHandle());
-      return std::make_unique<GyroSimulator>(getNodeHandle(), config,
+      return std::make_unique<GyroSimulator>(getNodeHandle(), managerContext(), config,
                                              readMount(getNodeHandle(), "base_link", config.link),
                                              RobotFrames::read(getPrivateNodeHandle()), getName(),
                                              readDiagnosticPeriod(getPrivateNodeHandle()));

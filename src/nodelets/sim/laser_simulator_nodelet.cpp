@@ -4,8 +4,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/core/world/world_cache.h"
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/laser_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -19,8 +19,8 @@ class LaserSimulatorNodelet : public nodelet::Nodelet
     startComponent(getName(), impl_, [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const LaserSimConfig config = readLaserSimConfig(pnh);
-      return std::make_unique<LaserSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
-                                              acquireWorld(config.world), readMount(pnh, "base_link", config.link),
+      return std::make_unique<LaserSimulator>(getNodeHandle(), managerContext(), config, RobotFrames::read(pnh),
+                                              readMount(pnh, "base_link", config.link),
                                               getName(), readDiagnosticPeriod(pnh));
     });
   }

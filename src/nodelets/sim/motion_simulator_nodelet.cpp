@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/motion_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -19,7 +20,7 @@ class MotionSimulatorNodelet : public nodelet::Nodelet
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       int robot_id = 0;
       readParam(pnh, "robot_id", robot_id);
-      return std::make_unique<MotionSimulator>(getNodeHandle(), readMotionConfig(pnh), RobotFrames::read(pnh), getName(),
+      return std::make_unique<MotionSimulator>(getNodeHandle(), managerContext(), readMotionConfig(pnh), RobotFrames::read(pnh), getName(),
                                                robot_id, readBodyBox(pnh, "base_link"), readDiagnosticPeriod(pnh));
     });
   }

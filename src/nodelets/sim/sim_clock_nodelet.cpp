@@ -5,6 +5,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/sim_clock.h"
 
 namespace romeo
@@ -15,7 +16,7 @@ class SimClockNodelet : public nodelet::Nodelet
   void onInit() override
   {
     startComponent(getName(), impl_, [this] {
-      return std::make_unique<SimClock>(getPrivateNodeHandle(), readSimClockConfig(getPrivateNodeHandle()), getName());
+      return std::make_unique<SimClock>(getPrivateNodeHandle(), managerContext().barrier, readSimClockConfig(getPrivateNodeHandle()), getName());
     });
   }
   std::unique_ptr<SimClock> impl_;

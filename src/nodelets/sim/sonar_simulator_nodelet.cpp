@@ -6,8 +6,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/core/world/world_cache.h"
 #include "romeo/nodelets/start_component.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/sonar_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
 
@@ -24,8 +24,8 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
       std::vector<Eigen::Isometry3d> mounts;
       for (int i = 0; i < config.count; ++i)
         mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
-      return std::make_unique<SonarSimulator>(getNodeHandle(), config, RobotFrames::read(pnh),
-                                              acquireWorld(config.world), std::move(mounts), getName(),
+      return std::make_unique<SonarSimulator>(getNodeHandle(), managerContext(), config, RobotFrames::read(pnh),
+                                              std::move(mounts), getName(),
                                               readDiagnosticPeriod(pnh));
     });
   }

@@ -32,12 +32,12 @@ OdometryPublisherConfig readOdometryPublisherConfig(const ros::NodeHandle& pnh)
 }
 
 OdometryPublisher::OdometryPublisher(ros::NodeHandle nh, const OdometryPublisherConfig& config, const RobotFrames& frames,
-                             const std::string& log_name)
+                                     StepBarrier& barrier, const std::string& log_name)
   : config_(config)
   , frames_(frames)
   , log_name_(log_name)
   , integrator_(config.odometry)
-  , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
+  , barrier_(barrier, log_name, StepBarrier::Role::Consumer, nh.getNamespace())
   , diagnostics_(nh, log_name, frames.odom, config.diagnostics.period)
   , rate_(diagnostics_.addRate("odom rate", config.diagnostics.expected_rate))
 {

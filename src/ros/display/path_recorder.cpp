@@ -56,13 +56,13 @@ bool fixToMap(const sensor_msgs::NavSatFix& fix, const EnuGeodesy& geodesy, Eige
   return enu.allFinite();
 }
 
-PathRecorder::PathRecorder(ros::NodeHandle nh, const PathRecorderConfig& config)
+PathRecorder::PathRecorder(ros::NodeHandle nh, ManagerContext& context, const PathRecorderConfig& config)
   : config_(config)
   , geodesy_(config.datum)
   , truth_(config.path)
   , odom_(config.path)
   , gps_(PathConfig{ config.path.max_poses, config.gps_min_spacing, config.path.publish_rate })
-  , truth_feed_(nh, "path_recorder", config.robot_id, 0.05, [this](const TruthState& t) { truthCb(t); })
+  , truth_feed_(nh, context, "path_recorder", config.robot_id, 0.05, [this](const TruthState& t) { truthCb(t); })
 {
   gps_.frame_id = config.world_frame;
   truth_.pub = NumberedPublisher::advertise<nav_msgs::Path>(nh, "path/ground_truth", 1);

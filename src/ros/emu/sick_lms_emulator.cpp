@@ -29,15 +29,15 @@ LaserConfig laserForVariant(const LaserConfig& base, int angle_deg, sick_lms::Re
   return l;
 }
 
-SickLmsEmulator::SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const SickLmsEmulatorConfig& config,
-                                 std::shared_ptr<const World> world, const Eigen::Isometry3d& mount,
+SickLmsEmulator::SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, ManagerContext& context,
+                                 const SickLmsEmulatorConfig& config, const Eigen::Isometry3d& mount,
                                  const std::string& log_name)
   : config_(config)
   , log_name_(log_name)
   , device_(config.device)
   , parser_(sick_lms::parserFor(sick_lms::kHostAddress))
   , model_(laserForVariant(config.laser.laser, device_.angle(), device_.resolution()), config.laser.seed,
-           std::move(world), mount, config.laser.robot_id, log_name)
+           context.worlds.acquire(config.laser.world), context.fleet, mount, config.laser.robot_id, log_name)
   , line_(pnh, config.port, [this](const char* d, std::size_t n) { requests(d, n); }, log_name, "SICK LMS 200")
 {
   truth_sub_ = nh.subscribe("ground_truth", 20, &SickLmsEmulator::truthCb, this);

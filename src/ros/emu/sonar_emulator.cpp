@@ -30,10 +30,11 @@ std::string sonarLines(const std::vector<float>& ranges)
   return out;
 }
 
-SonarEmulator::SonarEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const SonarEmulatorConfig& config,
-                             std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
+SonarEmulator::SonarEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, ManagerContext& context,
+                             const SonarEmulatorConfig& config, std::vector<Eigen::Isometry3d> mounts,
                              const std::string& log_name)
-  : model_(config.sonar.sonar, config.sonar.seed, std::move(world), std::move(mounts), config.sonar.robot_id, log_name)
+  : model_(config.sonar.sonar, config.sonar.seed, context.worlds.acquire(config.sonar.world), context.fleet,
+           std::move(mounts), config.sonar.robot_id, log_name)
   , line_(pnh, config.port, nullptr, log_name, "sonar ring")
 {
   truth_sub_ = nh.subscribe("ground_truth", 20, &SonarEmulator::truthCb, this);

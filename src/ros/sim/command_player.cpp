@@ -42,12 +42,12 @@ CommandScriptConfig readCommandScriptConfig(const ros::NodeHandle& pnh)
   return c;
 }
 
-CommandPlayer::CommandPlayer(ros::NodeHandle nh, const CommandScriptConfig& config, int robot_id,
+CommandPlayer::CommandPlayer(ros::NodeHandle nh, ManagerContext& context, const CommandScriptConfig& config, int robot_id,
                              const std::string& log_name)
   : log_name_(log_name)
   , script_(config)
   , cmd_pub_(NumberedPublisher::advertise<DriveCommand>(nh, "cmd", 100))
-  , feed_(nh, log_name, robot_id, 1.0 / config.rate_hz, [this](const TruthState& t) { onTruth(t); })
+  , feed_(nh, context, log_name, robot_id, 1.0 / config.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }
 

@@ -3,14 +3,14 @@
 namespace romeo
 {
 
-GpsSimulator::GpsSimulator(ros::NodeHandle nh, const GpsSimulatorConfig& config, const Eigen::Isometry3d& mount,
+GpsSimulator::GpsSimulator(ros::NodeHandle nh, ManagerContext& context, const GpsSimulatorConfig& config, const Eigen::Isometry3d& mount,
                            const RobotFrames& frames, const std::string& log_name, double diagnostic_period)
   : log_name_(log_name)
   , model_(config, mount, frames, log_name)
   , publisher_(nh, GpsPublisherConfig{ frames.frame(config.link) })
   , diagnostics_(nh, log_name, frames.frame(config.link) + " (simulated)", diagnostic_period)
   , rate_(diagnostics_.addRate("gps/fix rate", config.gps.rate_hz))
-  , feed_(nh, log_name, config.robot_id, feedPeriod(config.gps), [this](const TruthState& t) { onTruth(t); })
+  , feed_(nh, context, log_name, config.robot_id, feedPeriod(config.gps), [this](const TruthState& t) { onTruth(t); })
 {
 }
 

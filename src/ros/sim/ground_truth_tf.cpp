@@ -2,17 +2,17 @@
 
 #include <geometry_msgs/TransformStamped.h>
 
-#include "romeo/core/fleet/fleet_registry.h"
 
 namespace romeo
 {
 
-GroundTruthTf::GroundTruthTf(ros::NodeHandle nh, int robot_id, const std::string& world_frame,
+GroundTruthTf::GroundTruthTf(ros::NodeHandle nh, ManagerContext& context, int robot_id, const std::string& world_frame,
                              const std::string& log_name)
-  : robot_id_(robot_id)
+  : fleet_(context.fleet)
+  , robot_id_(robot_id)
   , world_frame_(world_frame)
   , log_name_(log_name)
-  , barrier_(log_name, StepBarrier::Role::Consumer, nh.getNamespace())
+  , barrier_(context.barrier, log_name, StepBarrier::Role::Consumer, nh.getNamespace())
 {
   odom_sub_ = nh.subscribe("odom", 100, &GroundTruthTf::odomCb, this);
   dcx_sub_ = nh.subscribe("dcx", 100, &GroundTruthTf::dcxCb, this);
@@ -27,7 +27,7 @@ void GroundTruthTf::dcxCb(const DcxState::ConstPtr& msg)
 void GroundTruthTf::odomCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
   BodyState truth;
-  if (!FleetRegistry::instance().stateAt(robot_id_, msg->header.stamp.toSec(), truth))
+  if (!fleet_.stateAt(robot_id_, msg->header.stamp.toSec(), truth))
   {
     ROS_WARN_THROTTLE(5.0, "[%s] no true pose of robot %d in this manager: no map -> odom", log_name_.c_str(),
                       robot_id_);

@@ -3,14 +3,14 @@
 namespace romeo
 {
 
-GyroSimulator::GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
+GyroSimulator::GyroSimulator(ros::NodeHandle nh, ManagerContext& context, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
                              const RobotFrames& frames, const std::string& log_name, double diagnostic_period)
   : log_name_(log_name)
   , model_(config, mount, log_name)
   , publisher_(nh, GyroPublisherConfig{ frames.frame(config.link) })
   , diagnostics_(nh, log_name, frames.frame(config.link) + " (simulated)", diagnostic_period)
   , rate_(diagnostics_.addRate("gyro rate", config.gyro.rate_hz))
-  , feed_(nh, log_name, config.robot_id, 1.0 / config.gyro.rate_hz, [this](const TruthState& t) { onTruth(t); })
+  , feed_(nh, context, log_name, config.robot_id, 1.0 / config.gyro.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }
 

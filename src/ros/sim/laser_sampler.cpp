@@ -4,8 +4,7 @@
 
 #include <ros/console.h>
 
-#include "romeo/core/world/cast_scene.h"
-#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/fleet/scene_at.h"
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/common/sensor_seed.h"
 #include "romeo/ros/sim/truth_state.h"
@@ -34,11 +33,12 @@ LaserSimConfig readLaserSimConfig(const ros::NodeHandle& pnh)
 }
 
 LaserSampler::LaserSampler(const LaserConfig& laser, std::uint64_t seed, std::shared_ptr<const World> world,
-                                 const Eigen::Isometry3d& mount, int robot_id, const std::string& log_name)
+                           const FleetRegistry& fleet, const Eigen::Isometry3d& mount, int robot_id, const std::string& log_name)
   : robot_id_(robot_id)
   , seed_(seed)
   , log_name_(log_name)
   , world_(std::move(world))
+  , fleet_(fleet)
   , mount_(mount)
   , scanner_(laser, seed)
   , clock_(laser.rate_hz)
@@ -66,9 +66,8 @@ void LaserSampler::scan(const TruthState& truth, std::vector<float>& ranges)
 {
   const Eigen::Isometry3d pose = truth.world_from_base * mount_;
   // The other vehicles of this manager, where they are at the time of the scan; never this one.
-  const CastScene scene(&world_->caster(), FleetRegistry::instance().bodiesAt(truth.stamp, robot_id_,
-                                                                               pose.translation(),
-                                                                               scanner_.config().range_max));
+  const CastScene scene = sceneAt(*world_, fleet_, truth.stamp, robot_id_, pose.translation(),
+                                  scanner_.config().range_max);
   scanner_.scan(scene, pose, clock_.lastEpoch(), ranges, robot_id_);
 }
 

@@ -3,16 +3,17 @@
 namespace romeo
 {
 
-LaserSimulator::LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config, const RobotFrames& frames,
-                               std::shared_ptr<const World> world, const Eigen::Isometry3d& mount,
-                               const std::string& log_name, double diagnostic_period)
-  : model_(config.laser, config.seed, std::move(world), mount, config.robot_id, log_name)
+LaserSimulator::LaserSimulator(ros::NodeHandle nh, ManagerContext& context, const LaserSimConfig& config,
+                               const RobotFrames& frames, const Eigen::Isometry3d& mount, const std::string& log_name,
+                               double diagnostic_period)
+  : model_(config.laser, config.seed, context.worlds.acquire(config.world), context.fleet, mount, config.robot_id,
+           log_name)
   , publisher_(nh, laserPublisherConfig(config.laser, frames.frame(config.link)))
   , diagnostics_(nh, log_name, frames.frame(config.link) + " (simulated)", diagnostic_period)
   , rate_(diagnostics_.addRate("scan rate", config.laser.rate_hz, [this] {
     return publisher_.wanted() ? std::string() : std::string("no subscriber: nothing cast");
   }))
-  , feed_(nh, log_name, config.robot_id, 1.0 / config.laser.rate_hz, [this](const TruthState& t) { onTruth(t); })
+  , feed_(nh, context, log_name, config.robot_id, 1.0 / config.laser.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }
 

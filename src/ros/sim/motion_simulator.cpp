@@ -13,33 +13,28 @@
 namespace romeo
 {
 
-MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
-                                 const std::string& log_name, int robot_id, const BodyBox& body,
-                                 double diagnostic_period)
-  : config_(config)
+MotionSimulator::MotionSimulator(ros::NodeHandle nh, ManagerContext& context, const MotionConfig& config,
+                                 const RobotFrames& frames, const std::string& log_name, int robot_id,
+                                 const BodyBox& body, double diagnostic_period)
+  : context_(context)
+  , config_(config)
   , frames_(frames)
   , log_name_(log_name)
   , model_(config.vehicle, config.initial_pose)
-  , input_(nh, config, log_name,
-           [] {
-             // Under the in-process clock its exact time; /clock (and so ros::Time::now()) may be thinned out.
-             const StepBarrier& barrier = StepBarrier::instance();
-             return barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now();
-           })
+  , input_(nh, config, log_name, [this] { return now(); })
   , dcx_sensor_(config.dcx, config.vehicle, config.seed)
   , dcx_publisher_(nh, frames.base)
   , joints_publisher_(nh, config.vehicle)
   , grid_(std::llround(config.step_period * 1e9), kMaxCatchUp)
   , queue_(nh.getCallbackQueue())
-  , body_(FleetRegistry::instance().add(robot_id, body.min, body.max))
-  , barrier_(log_name, StepBarrier::Role::Producer, nh.getNamespace())
+  , body_(context.fleet.add(robot_id, body.min, body.max))
+  , barrier_(context.barrier, log_name, StepBarrier::Role::Producer, nh.getNamespace())
   , reported_wall_(ros::WallTime::now())
   , diagnostics_(nh, log_name, frames.base + " (simulated)", diagnostic_period)
 {
   diagnostics_.add("simulation", [this](DiagnosticStatus& s) { simulationStatus(s); });
   // The start pose, at the current time, so that sensors due before the first step have a truth.
-  const StepBarrier& barrier = StepBarrier::instance();
-  postTruth(barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now());
+  postTruth(now());
   // Outgoing queues hold about a second: a subscriber in another process that stalls briefly while the
   // simulation runs faster than real time must not lose messages.
   truth_pub_ = NumberedPublisher::advertise<nav_msgs::Odometry>(nh, "ground_truth", 200);
@@ -59,16 +54,22 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, const MotionConfig& config,
   });
 }
 
+ros::Time MotionSimulator::now() const
+{
+  const StepBarrier& barrier = context_.barrier;
+  return barrier.claimed() ? ros::Time(barrier.time()) : ros::Time::now();
+}
+
 MotionSimulator::~MotionSimulator()
 {
-  FleetRegistry::instance().remove(body_);
+  context_.fleet.remove(body_);
   barrier_.onTick(nullptr);
   queue_->removeByID(reinterpret_cast<std::uint64_t>(this));
 }
 
 void MotionSimulator::timerCb(const ros::TimerEvent& event)
 {
-  if (StepBarrier::instance().claimed())
+  if (context_.barrier.claimed())
     return;  // an in-process SimClock drives the steps
   // Every step due by this tick (StepGrid: a timer that fell behind skipped some), so the physics
   // keeps to the clock the commands are timed by.
@@ -156,7 +157,7 @@ void MotionSimulator::postTruth(const ros::Time& stamp)
                          Eigen::AngleAxisd(rep103YawFromHam(s.pose.theta), Eigen::Vector3d::UnitZ());
   body.speed = s.speed;
   body.yaw_rate = s.yaw_rate;
-  FleetRegistry::instance().post(body_, body);
+  context_.fleet.post(body_, body);
 }
 
 void MotionSimulator::publishTruth(const ros::Time& stamp)

@@ -37,8 +37,8 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
   return c;
 }
 
-SimClock::SimClock(ros::NodeHandle pnh, const SimClockConfig& config, const std::string& log_name)
-  : config_(config), log_name_(log_name), started_(config.autostart)
+SimClock::SimClock(ros::NodeHandle pnh, StepBarrier& barrier, const SimClockConfig& config, const std::string& log_name)
+  : barrier_(barrier), config_(config), log_name_(log_name), started_(config.autostart)
 {
   // Latched: a node that starts while time is held (or between thinned ticks) learns the time at once.
   clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
@@ -69,7 +69,7 @@ void SimClock::publish(double t)
 void SimClock::run()
 {
   using WallClock = std::chrono::steady_clock;
-  StepBarrier& barrier = StepBarrier::instance();
+  StepBarrier& barrier = barrier_;
   barrier.claim();
   // Tick k is at start_time + k * step, computed from k (not accumulated) so that stamps are exact.
   std::int64_t k = 0;

@@ -4,8 +4,7 @@
 
 #include <ros/console.h>
 
-#include "romeo/core/world/cast_scene.h"
-#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/fleet/scene_at.h"
 #include "romeo/core/common/config_check.h"
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/common/sensor_seed.h"
@@ -39,10 +38,11 @@ SonarSimConfig readSonarSimConfig(const ros::NodeHandle& pnh)
 }
 
 SonarSampler::SonarSampler(const SonarConfig& sonar, std::uint64_t seed, std::shared_ptr<const World> world,
-                                 std::vector<Eigen::Isometry3d> mounts, int robot_id, const std::string& log_name)
+                           const FleetRegistry& fleet, std::vector<Eigen::Isometry3d> mounts, int robot_id, const std::string& log_name)
   : robot_id_(robot_id)
   , log_name_(log_name)
   , world_(std::move(world))
+  , fleet_(fleet)
   , ring_(sonar, std::move(mounts), seed)
   , clock_(sonar.rate_hz)
 {
@@ -69,8 +69,7 @@ void SonarSampler::fire(const TruthState& truth, std::vector<float>& ranges)
   // Everything within reach of any sonar (the ring fits in a few metres around base_link), including
   // the other vehicles of this manager where they are now; never this one.
   const double reach = ring_.config().range_max + 3.0;
-  const CastScene scene(&world_->caster(), FleetRegistry::instance().bodiesAt(
-                                               truth.stamp, robot_id_, truth.world_from_base.translation(), reach));
+  const CastScene scene = sceneAt(*world_, fleet_, truth.stamp, robot_id_, truth.world_from_base.translation(), reach);
   ring_.fire(scene, truth.world_from_base, clock_.lastEpoch(), ranges, robot_id_);
 }
 

@@ -13,16 +13,17 @@ SonarPublisherConfig sonarPublisherConfig(const SonarConfig& sonar, const RobotF
   return c;
 }
 
-SonarSimulator::SonarSimulator(ros::NodeHandle nh, const SonarSimConfig& config, const RobotFrames& frames,
-                               std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
+SonarSimulator::SonarSimulator(ros::NodeHandle nh, ManagerContext& context, const SonarSimConfig& config,
+                               const RobotFrames& frames, std::vector<Eigen::Isometry3d> mounts,
                                const std::string& log_name, double diagnostic_period)
-  : model_(config.sonar, config.seed, std::move(world), std::move(mounts), config.robot_id, log_name)
+  : model_(config.sonar, config.seed, context.worlds.acquire(config.world), context.fleet, std::move(mounts),
+           config.robot_id, log_name)
   , publisher_(nh, sonarPublisherConfig(config.sonar, frames, config.count))
   , diagnostics_(nh, log_name, frames.frame("sonar_ring") + " (simulated)", diagnostic_period)
   , rate_(diagnostics_.addRate("sonar rate", config.sonar.rate_hz * config.count, [this] {
     return publisher_.wanted() ? std::string() : std::string("no subscriber: nothing cast");
   }))
-  , feed_(nh, log_name, config.robot_id, 1.0 / config.sonar.rate_hz, [this](const TruthState& t) { onTruth(t); })
+  , feed_(nh, context, log_name, config.robot_id, 1.0 / config.sonar.rate_hz, [this](const TruthState& t) { onTruth(t); })
 {
 }
 

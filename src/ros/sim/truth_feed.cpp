@@ -1,7 +1,5 @@
 #include "romeo/ros/sim/truth_feed.h"
 
-#include "romeo/core/fleet/fleet_registry.h"
-#include "romeo/core/time/step_barrier.h"
 #include "romeo/ros/common/queue_call.h"
 
 namespace romeo
@@ -14,24 +12,25 @@ std::uint64_t ownerId(const void* p)
 }
 }  // namespace
 
-TruthFeed::TruthFeed(ros::NodeHandle nh, const std::string& name, int robot_id, double period, Callback callback)
-  : robot_id_(robot_id), callback_(std::move(callback)), queue_(nh.getCallbackQueue())
+TruthFeed::TruthFeed(ros::NodeHandle nh, ManagerContext& context, const std::string& name, int robot_id, double period,
+                     Callback callback)
+  : context_(context), robot_id_(robot_id), callback_(std::move(callback)), queue_(nh.getCallbackQueue())
 {
   truth_sub_ = nh.subscribe("ground_truth", 100, &TruthFeed::truthCb, this, ros::TransportHints().tcpNoDelay());
-  member_ = StepBarrier::instance().joinPeriodic(name, nh.getNamespace(), period, [this](double t) {
+  member_ = context_.barrier.joinPeriodic(name, nh.getNamespace(), period, [this](double t) {
     queueCall(queue_, ownerId(this), [this, t] { scheduled(t); });
   });
 }
 
 TruthFeed::~TruthFeed()
 {
-  StepBarrier::instance().leave(member_);
+  context_.barrier.leave(member_);
   queue_->removeByID(ownerId(this));
 }
 
 void TruthFeed::truthCb(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  if (StepBarrier::instance().claimed())
+  if (context_.barrier.claimed())
     return;  // the in-process clock feeds this sensor directly
   callback_(truthFromOdometry(*msg));
 }
@@ -42,7 +41,7 @@ void TruthFeed::scheduled(double t)
   if (truth_sub_)
     truth_sub_.shutdown();
   BodyState s;
-  if (FleetRegistry::instance().stateAt(robot_id_, t, s))
+  if (context_.fleet.stateAt(robot_id_, t, s))
   {
     TruthState truth;
     truth.stamp = t;
@@ -52,7 +51,7 @@ void TruthFeed::scheduled(double t)
     truth.angular_velocity_base = Eigen::Vector3d(0.0, 0.0, s.yaw_rate);
     callback_(truth);
   }
-  StepBarrier::instance().finish(member_, t);
+  context_.barrier.finish(member_, t);
 }
 
 }  // namespace romeo

@@ -1,4 +1,4 @@
-// The vehicles of one process (one nodelet manager) as bodies the casters can hit: every MotionSimulator
+// The vehicles of one nodelet manager (its ManagerContext) as bodies the casters can hit: every MotionSimulator
 // posts its true pose each step; a laser or sonar asks for the other vehicles' boxes at the time of its
 // cast. World frame (ENU), metres, seconds of simulated time.
 //
@@ -43,9 +43,6 @@ public:
   ~FleetRegistry();
   FleetRegistry(const FleetRegistry&) = delete;
   FleetRegistry& operator=(const FleetRegistry&) = delete;
-
-  /// The registry of this process (until managers get a context of their own).
-  static FleetRegistry& instance();
 
   /// Adds a body (box min/max in base_link, m) owned by `owner` (the robot id); returns a handle.
   int add(int owner, const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max);

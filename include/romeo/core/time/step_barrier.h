@@ -1,5 +1,5 @@
-// Lockstep between a simulated clock and the heartbeat of the simulation in one process (one nodelet
-// manager). Producers (MotionSimulators) must have finished the step at time t before the clock may pass
+// Lockstep between a simulated clock and the heartbeat of the simulation in one nodelet manager (its
+// ManagerContext). Producers (MotionSimulators) must have finished the step at time t before the clock may pass
 // t; consumers (sensor simulators, odometry, ...) may trail their group's producers by at most `lag`
 // seconds. With the clock held back this way, no step is skipped and no message is dropped, so a run
 // replays bit-identically at any real-time factor. Times are seconds of simulated time.
@@ -18,7 +18,7 @@
 namespace romeo
 {
 
-/// A process-wide gate; thread-safe.
+/// The gate of one manager (its ManagerContext); thread-safe.
 class StepBarrier
 {
 public:
@@ -28,9 +28,6 @@ public:
     Consumer,  ///< processes a producer's output: the clock waits until it is within lag of it
     Periodic   ///< called by the clock at its own period (joinPeriodic)
   };
-
-  /// The barrier of this process.
-  static StepBarrier& instance();
 
   /// Adds a participant of `group` (e.g. the robot namespace); its progress starts at the clock's
   /// current time. Returns its id.

@@ -1,4 +1,4 @@
-// A nodelet's membership of the process's StepBarrier: joins on construction, leaves on destruction,
+// A nodelet's membership of its manager's StepBarrier: joins on construction, leaves on destruction,
 // reports the stamps it has processed. Harmless without a simulated clock (nobody waits on it).
 #ifndef ROMEO_ROS_COMMON_BARRIER_MEMBER_H
 #define ROMEO_ROS_COMMON_BARRIER_MEMBER_H
@@ -17,20 +17,22 @@ namespace romeo
 class BarrierMember
 {
 public:
-  BarrierMember(const std::string& name, StepBarrier::Role role, const std::string& group)
-    : id_(StepBarrier::instance().join(name, role, group))
+  BarrierMember(StepBarrier& barrier, const std::string& name, StepBarrier::Role role, const std::string& group)
+    : barrier_(barrier), id_(barrier.join(name, role, group))
   {
   }
-  ~BarrierMember() { StepBarrier::instance().leave(id_); }
+  ~BarrierMember() { barrier_.leave(id_); }
   BarrierMember(const BarrierMember&) = delete;
   BarrierMember& operator=(const BarrierMember&) = delete;
 
   /// Everything up to stamp has been processed (and published).
-  void report(const ros::Time& stamp) { StepBarrier::instance().report(id_, stamp.toSec()); }
+  void report(const ros::Time& stamp) { barrier_.report(id_, stamp.toSec()); }
   /// Producers: be stepped by an in-process clock; handler runs on the clock's thread.
-  void onTick(std::function<void(double)> handler) { StepBarrier::instance().setTickHandler(id_, std::move(handler)); }
+  void onTick(std::function<void(double)> handler) { barrier_.setTickHandler(id_, std::move(handler)); }
+  StepBarrier& barrier() const { return barrier_; }
 
 private:
+  StepBarrier& barrier_;
   int id_;
 };
 

@@ -37,8 +37,9 @@ OdometryPublisherConfig readOdometryPublisherConfig(const ros::NodeHandle& priva
 class OdometryPublisher
 {
 public:
+  /// barrier: the manager's lockstep gate (nobody waits on it without a simulated clock).
   OdometryPublisher(ros::NodeHandle nh, const OdometryPublisherConfig& config, const RobotFrames& frames,
-                const std::string& log_name);
+                    StepBarrier& barrier, const std::string& log_name);
 
 private:
   void dcxCb(const DcxState::ConstPtr& msg);

@@ -44,7 +44,8 @@ bool fixToMap(const sensor_msgs::NavSatFix& fix, const EnuGeodesy& geodesy, Eige
 class PathRecorder
 {
 public:
-  PathRecorder(ros::NodeHandle nh, const PathRecorderConfig& config);
+  /// context: the manager's (the simulated vehicle's truth comes from it; it outlives this).
+  PathRecorder(ros::NodeHandle nh, ManagerContext& context, const PathRecorderConfig& config);
 
 private:
   /// One source: its buffer, the frame its poses are in, and its publisher.

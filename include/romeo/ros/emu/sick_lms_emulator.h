@@ -20,6 +20,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/core/common/manager_context.h"
 #include "romeo/core/serial/emulated_port.h"
 #include "romeo/core/common/log_throttle.h"
 #include "romeo/core/devices/sick_lms/sick_lms.h"
@@ -49,8 +50,9 @@ LaserConfig laserForVariant(const LaserConfig& base, int angle_deg, sick_lms::Re
 class SickLmsEmulator
 {
 public:
-  SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const SickLmsEmulatorConfig& config,
-                  std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name);
+  /// context: the manager's (the world and the vehicles the scans see; it outlives this).
+  SickLmsEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, ManagerContext& context, const SickLmsEmulatorConfig& config,
+                  const Eigen::Isometry3d& mount, const std::string& log_name);
 
 private:
   void truthCb(const nav_msgs::Odometry::ConstPtr& msg);

@@ -12,6 +12,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/core/common/manager_context.h"
 #include "romeo/core/serial/emulated_port.h"
 #include "romeo/ros/emu/emulated_line.h"
 #include "romeo/ros/sim/sonar_sampler.h"
@@ -35,10 +36,10 @@ std::string sonarLines(const std::vector<float>& ranges);
 class SonarEmulator
 {
 public:
-  /// mounts: base_link -> sonar_<i>_link for every sonar.
-  SonarEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, const SonarEmulatorConfig& config,
-                std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
-                const std::string& log_name);
+  /// context: the manager's (the world and the vehicles the ring sees; it outlives this); mounts:
+  /// base_link -> sonar_<i>_link for every sonar.
+  SonarEmulator(ros::NodeHandle nh, ros::NodeHandle pnh, ManagerContext& context, const SonarEmulatorConfig& config,
+                std::vector<Eigen::Isometry3d> mounts, const std::string& log_name);
 
 private:
   void truthCb(const nav_msgs::Odometry::ConstPtr& msg);

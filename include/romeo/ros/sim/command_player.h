@@ -24,7 +24,9 @@ class CommandPlayer
 {
 public:
   /// robot_id: the vehicle whose truth times the script.
-  CommandPlayer(ros::NodeHandle nh, const CommandScriptConfig& config, int robot_id, const std::string& log_name);
+  /// context: the manager's (it outlives this).
+  CommandPlayer(ros::NodeHandle nh, ManagerContext& context, const CommandScriptConfig& config, int robot_id,
+                const std::string& log_name);
 
 private:
   void onTruth(const TruthState& truth);

@@ -26,7 +26,8 @@ public:
   /// nh: the robot's namespace; mount: the antenna in base_link (m); frames: world and prefix.
   /// Builds the model once, so a bad configuration fails here rather than at the first message.
   /// diagnostic_period (readDiagnosticPeriod): "<log_name>: gps/fix rate" at rate_hz.
-  GpsSimulator(ros::NodeHandle nh, const GpsSimulatorConfig& config, const Eigen::Isometry3d& mount,
+  /// context: the manager's (it outlives this).
+  GpsSimulator(ros::NodeHandle nh, ManagerContext& context, const GpsSimulatorConfig& config, const Eigen::Isometry3d& mount,
                const RobotFrames& frames, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:

@@ -11,25 +11,29 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include "romeo/DcxState.h"
+#include "romeo/core/common/manager_context.h"
 #include "romeo/ros/common/barrier_member.h"
 
 namespace romeo
 {
 
-/// For each odom message, takes the true pose at the same stamp from the FleetRegistry (the vehicle's
+/// For each odom message, takes the true pose at the same stamp from the manager's FleetRegistry (the vehicle's
 /// MotionSimulator runs in the same manager) and publishes map -> odom. Its lockstep progress is that of
 /// the odometry's input (dcx), not of odom: the odometry may hold dcx samples for gyro_wait while it
 /// waits for a silent gyro, and a clock waiting on odom then would wait on itself.
 class GroundTruthTf
 {
 public:
-  /// robot_id: the vehicle; world_frame: the frame of its true pose (`map`).
-  GroundTruthTf(ros::NodeHandle nh, int robot_id, const std::string& world_frame, const std::string& log_name);
+  /// context: the manager's (it outlives this); robot_id: the vehicle; world_frame: the frame of its
+  /// true pose (`map`).
+  GroundTruthTf(ros::NodeHandle nh, ManagerContext& context, int robot_id, const std::string& world_frame,
+                const std::string& log_name);
 
 private:
   void odomCb(const nav_msgs::Odometry::ConstPtr& msg);
   void dcxCb(const DcxState::ConstPtr& msg);
 
+  const FleetRegistry& fleet_;
   int robot_id_;
   std::string world_frame_;
   std::string log_name_;

@@ -25,7 +25,8 @@ class GyroSimulator
 public:
   /// nh: the robot's namespace; mount: the gyro in base_link; frames: the prefix for the frame id.
   /// diagnostic_period (readDiagnosticPeriod): "<log_name>: gyro rate" at rate_hz.
-  GyroSimulator(ros::NodeHandle nh, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
+  /// context: the manager's (it outlives this).
+  GyroSimulator(ros::NodeHandle nh, ManagerContext& context, const GyroSimulatorConfig& config, const Eigen::Isometry3d& mount,
                 const RobotFrames& frames, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:

@@ -15,6 +15,7 @@
 
 #include "romeo/core/sensors/laser_scanner.h"
 #include "romeo/core/time/sample_clock.h"
+#include "romeo/core/fleet/fleet_registry.h"
 #include "romeo/core/world/world.h"
 #include "romeo/ros/sim/truth_state.h"
 
@@ -39,8 +40,9 @@ class LaserSampler
 {
 public:
   /// laser validated; mount: the laser in base_link; world shared read-only.
+  /// fleet: the manager's vehicles, seen by the casts (it outlives the sampler).
   LaserSampler(const LaserConfig& laser, std::uint64_t seed, std::shared_ptr<const World> world,
-                  const Eigen::Isometry3d& mount, int robot_id, const std::string& log_name);
+               const FleetRegistry& fleet, const Eigen::Isometry3d& mount, int robot_id, const std::string& log_name);
 
   /// Advances the schedule to the truth's stamp: true when a scan falls due at it. Time going
   /// backwards restarts the schedule (no scan then).
@@ -57,6 +59,7 @@ private:
   std::uint64_t seed_;
   std::string log_name_;
   std::shared_ptr<const World> world_;
+  const FleetRegistry& fleet_;
   Eigen::Isometry3d mount_;
   LaserScanner scanner_;
   SampleClock clock_;

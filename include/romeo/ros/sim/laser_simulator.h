@@ -24,11 +24,11 @@ namespace romeo
 class LaserSimulator
 {
 public:
+  /// context: the manager's (its world for config.world, its vehicles, its clock; it outlives this).
   /// diagnostic_period (readDiagnosticPeriod): "<log_name>: scan rate" at the laser's rate (OK while
   /// nobody subscribes: nothing is cast then).
-  LaserSimulator(ros::NodeHandle nh, const LaserSimConfig& config, const RobotFrames& frames,
-                 std::shared_ptr<const World> world, const Eigen::Isometry3d& mount, const std::string& log_name,
-                 double diagnostic_period = 0.0);
+  LaserSimulator(ros::NodeHandle nh, ManagerContext& context, const LaserSimConfig& config, const RobotFrames& frames,
+                 const Eigen::Isometry3d& mount, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);

@@ -19,6 +19,7 @@
 
 #include <ros/ros.h>
 
+#include "romeo/core/common/manager_context.h"
 #include "romeo/core/vehicle/wheel_geometry.h"
 #include "romeo/core/vehicle/dcx_measurement.h"
 #include "romeo/core/vehicle/motion_config.h"
@@ -41,10 +42,11 @@ namespace romeo
 class MotionSimulator
 {
 public:
-  /// nh: the robot's namespace (topics); config validated; frames from RobotFrames::read; robot_id and
-  /// body: how the other vehicles' sensors in this manager see this one. diagnostic_period
-  /// (readDiagnosticPeriod): "<log_name>: simulation", the achieved real-time factor and the watchdog.
-  MotionSimulator(ros::NodeHandle nh, const MotionConfig& config, const RobotFrames& frames,
+  /// nh: the robot's namespace (topics); context: the manager's (it outlives this); config validated;
+  /// frames from RobotFrames::read; robot_id and body: how the other vehicles' sensors in this manager
+  /// see this one. diagnostic_period (readDiagnosticPeriod): "<log_name>: simulation", the achieved
+  /// real-time factor and the watchdog.
+  MotionSimulator(ros::NodeHandle nh, ManagerContext& context, const MotionConfig& config, const RobotFrames& frames,
                   const std::string& log_name, int robot_id, const BodyBox& body, double diagnostic_period = 0.0);
   ~MotionSimulator();
 
@@ -59,6 +61,10 @@ private:
   /// Most skipped timer ticks made up in one callback (1 s of 0.01 s steps); more is a new clock.
   static constexpr std::int64_t kMaxCatchUp = 100;
 
+  /// The exact simulated time under an in-process clock, else ROS time (/clock may be thinned out).
+  ros::Time now() const;
+
+  ManagerContext& context_;
   MotionConfig config_;
   RobotFrames frames_;
   std::string log_name_;
@@ -74,7 +80,7 @@ private:
   NumberedPublisher truth_pub_;
   ros::Timer timer_;
   ros::CallbackQueueInterface* queue_;
-  int body_;  ///< handle in the FleetRegistry
+  int body_;  ///< handle in the manager's FleetRegistry
   BarrierMember barrier_;
   // Progress, for diagnostics only (never read by the simulation).
   std::atomic<std::uint64_t> steps_{ 0 };        ///< physics steps made

@@ -12,6 +12,8 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 
+#include "romeo/core/time/step_barrier.h"
+
 namespace romeo
 {
 
@@ -38,7 +40,8 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& private_nh);
 class SimClock
 {
 public:
-  SimClock(ros::NodeHandle private_nh, const SimClockConfig& config, const std::string& log_name);
+  /// barrier: the manager's lockstep gate, which this clock drives (it outlives this).
+  SimClock(ros::NodeHandle private_nh, StepBarrier& barrier, const SimClockConfig& config, const std::string& log_name);
   ~SimClock();
 
 private:
@@ -46,6 +49,7 @@ private:
   bool startCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
   void publish(double t);
 
+  StepBarrier& barrier_;
   SimClockConfig config_;
   std::string log_name_;
   ros::Publisher clock_pub_;

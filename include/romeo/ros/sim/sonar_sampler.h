@@ -15,6 +15,7 @@
 
 #include "romeo/core/time/sample_clock.h"
 #include "romeo/core/sensors/sonar_ring.h"
+#include "romeo/core/fleet/fleet_registry.h"
 #include "romeo/core/world/world.h"
 #include "romeo/ros/sim/truth_state.h"
 
@@ -39,8 +40,9 @@ class SonarSampler
 {
 public:
   /// mounts: base_link -> sonar_<i>_link for every sonar.
+  /// fleet: the manager's vehicles, seen by the casts (it outlives the sampler).
   SonarSampler(const SonarConfig& sonar, std::uint64_t seed, std::shared_ptr<const World> world,
-                  std::vector<Eigen::Isometry3d> mounts, int robot_id, const std::string& log_name);
+               const FleetRegistry& fleet, std::vector<Eigen::Isometry3d> mounts, int robot_id, const std::string& log_name);
 
   /// Advances the schedule to the truth's stamp: true when the ring fires at it. Time going
   /// backwards restarts the schedule (no firing then).
@@ -54,6 +56,7 @@ private:
   int robot_id_;
   std::string log_name_;
   std::shared_ptr<const World> world_;
+  const FleetRegistry& fleet_;
   SonarRing ring_;
   SampleClock clock_;
   std::vector<double> due_;

@@ -29,9 +29,9 @@ class SonarSimulator
 public:
   /// mounts: base_link -> sonar_<i>_link for i < config.count. diagnostic_period (readDiagnosticPeriod):
   /// "<log_name>: sonar rate", readings of all sonars at count x rate (OK while nobody subscribes).
-  SonarSimulator(ros::NodeHandle nh, const SonarSimConfig& config, const RobotFrames& frames,
-                 std::shared_ptr<const World> world, std::vector<Eigen::Isometry3d> mounts,
-                 const std::string& log_name, double diagnostic_period = 0.0);
+  /// context: the manager's (its world for config.world, its vehicles, its clock; it outlives this).
+  SonarSimulator(ros::NodeHandle nh, ManagerContext& context, const SonarSimConfig& config, const RobotFrames& frames,
+                 std::vector<Eigen::Isometry3d> mounts, const std::string& log_name, double diagnostic_period = 0.0);
 
 private:
   void onTruth(const TruthState& truth);

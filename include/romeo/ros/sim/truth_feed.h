@@ -1,6 +1,6 @@
 // How a sensor simulator gets its vehicle's true state. On its own (wall time, or a clock from another
 // process) it subscribes to ground_truth and is called for every step. Under this manager's romeo/SimClock
-// the clock calls it directly at the sensor's own period, with the state taken from the FleetRegistry
+// the clock calls it directly at the sensor's own period, with the state taken from the manager's FleetRegistry
 // once every vehicle has completed that time: no 100 Hz callbacks per sensor, and the lockstep that makes
 // runs replay bit-identically. Either way the sensor sees the same TruthState.
 #ifndef ROMEO_ROS_SIM_TRUTH_FEED_H
@@ -12,6 +12,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 
+#include "romeo/core/common/manager_context.h"
 #include "romeo/ros/sim/truth_state.h"
 
 namespace romeo
@@ -23,9 +24,11 @@ class TruthFeed
 public:
   using Callback = std::function<void(const TruthState&)>;
 
-  /// robot_id: this vehicle (FleetRegistry owner); period (s): how often the sensor needs the truth
-  /// under the in-process clock (its sample period, or a divisor of it).
-  TruthFeed(ros::NodeHandle nh, const std::string& name, int robot_id, double period, Callback callback);
+  /// context: the manager's (it outlives the feed); robot_id: this vehicle (FleetRegistry owner); period
+  /// (s): how often the sensor needs the truth under the in-process clock (its sample period, or a
+  /// divisor of it).
+  TruthFeed(ros::NodeHandle nh, ManagerContext& context, const std::string& name, int robot_id, double period,
+            Callback callback);
   ~TruthFeed();
   TruthFeed(const TruthFeed&) = delete;
   TruthFeed& operator=(const TruthFeed&) = delete;
@@ -34,6 +37,7 @@ private:
   void truthCb(const nav_msgs::Odometry::ConstPtr& msg);
   void scheduled(double t);
 
+  ManagerContext& context_;
   int robot_id_;
   Callback callback_;
   ros::CallbackQueueInterface* queue_;

@@ -1,0 +1,24 @@
+// What the nodelets of one manager share, in one place: the worlds loaded, the vehicles as bodies the
+// casters hit, and the lockstep gate of the simulated clock. The ROS layer looks it up once per nodelet
+// (ros/common/manager_context.h) and hands it by reference to what needs it; nothing below reaches for a
+// process-wide instance. Core tests build as many as they like.
+#ifndef ROMEO_CORE_COMMON_MANAGER_CONTEXT_H
+#define ROMEO_CORE_COMMON_MANAGER_CONTEXT_H
+
+#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/time/step_barrier.h"
+#include "romeo/core/world/world_cache.h"
+
+namespace romeo
+{
+
+struct ManagerContext
+{
+  WorldCache worlds;
+  FleetRegistry fleet;
+  StepBarrier barrier;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_COMMON_MANAGER_CONTEXT_H
