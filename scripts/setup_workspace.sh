@@ -39,7 +39,9 @@ romeo_install_debs() {
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   export DEBIAN_FRONTEND=noninteractive
   "${sudo[@]}" apt-get update -qq
-  "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # No fsync per file while unpacking (dpkg's --force-unsafe-io): a fresh machine installs about 1.5 GB
+  # here, and a crash mid-install means reinstalling anyway.
+  "${sudo[@]}" apt-get install -y -qq --no-install-recommends -o Dpkg::Options::=--force-unsafe-io "${missing[@]}"
   case " ${missing[*]} " in *" gpsd "*) romeo_quiet_gpsd "${sudo[@]}" ;; esac
 }
 

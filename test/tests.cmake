@@ -104,6 +104,12 @@ target_link_libraries(romeo_ham_cli_test gtest_main)
 target_compile_definitions(romeo_ham_cli_test PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 add_dependencies(romeo_ham_cli_test ham_simulator)
 
+# The rostest programs wait on ROS and do little work of their own: built without optimisation, which
+# takes a third less compile time (the libraries they test stay optimised).
+function(romeo_quick_test_build target)
+  target_compile_options(${target} PRIVATE -O0)
+endfunction()
+
 # --- rostest integration: one <test> per .test file ---
 foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
           sensor_config sensors_noise_off gps_gyro_drive sensor_restart path_recorder teleop
@@ -113,6 +119,7 @@ foreach(t arc watchdog nan_command ham_simulator wall_ranges bad_world
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ham_simulator ${PROJECT_NAME}_generate_messages_cpp)
+  romeo_quick_test_build(test_${t})
 endforeach()
 target_compile_definitions(test_ham_simulator PRIVATE HAM_SIMULATOR_PATH="$<TARGET_FILE:ham_simulator>")
 target_compile_definitions(test_bad_fleet PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
@@ -137,6 +144,7 @@ foreach(t mrpt_sick mrpt_gyro gps_gpsd gps_mrpt)
   add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
   target_link_libraries(test_${t} romeo_ros)
   add_dependencies(test_${t} romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+  romeo_quick_test_build(test_${t})
 endforeach()
 foreach(t mrpt_sick mrpt_gyro gps_mrpt)
   target_link_libraries(test_${t} mrpt::hwdrivers)
@@ -146,11 +154,13 @@ endforeach()
 add_rostest_gtest(test_contract test/ros/contract.test test/ros/test_contract.cpp test/ros/contract_probe.cpp)
 target_link_libraries(test_contract romeo_ros)
 add_dependencies(test_contract romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+romeo_quick_test_build(test_contract)
 
 # Every sim.launch publisher at its configured rate, all in one window against one simulator
 add_rostest_gtest(test_rates test/ros/rates.test test/ros/test_rates.cpp)
 target_link_libraries(test_rates romeo_ros)
 add_dependencies(test_rates romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+romeo_quick_test_build(test_rates)
 
 # --- ROS-layer helpers that need no master ---
 catkin_add_gtest(romeo_ros_unit_tests test/ros/test_device_messages.cpp test/ros/test_path_messages.cpp
