@@ -20,7 +20,7 @@ find_package(PNG REQUIRED)       # map tools only
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
-add_message_files(FILES ConsumedSecond.msg DriveCommand.msg DcxState.msg)
+add_message_files(FILES ConsumedSecond.msg DriveCommand.msg DcxState.msg FleetStep.msg FleetAdvance.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -80,6 +80,7 @@ add_library(romeo_core
   # time: lockstep barrier, step grid, sample and device clocks
   src/core/time/device_clock.cpp
   src/core/time/sample_clock.cpp
+  src/core/time/lockstep_rounds.cpp
   src/core/time/step_barrier.cpp
   src/core/time/step_grid.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection, capture and replay (POSIX)
@@ -163,6 +164,8 @@ add_library(romeo_ros
   src/ros/sim/motion_simulator.cpp
   src/ros/sim/nodelet_host.cpp
   src/ros/sim/sensor_consumer.cpp
+  src/ros/sim/fleet_lockstep.cpp
+  src/ros/sim/fleet_step.cpp
   src/ros/sim/sim_clock.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp

@@ -20,6 +20,10 @@
   <arg name="autostart" default="true"/>
   <arg name="clock_period" default="0.05"/>      <!-- s of simulated time between /clock messages: many nodes listen -->
   <arg name="ids" default="[]"/>                 <!-- only these robot ids (a YAML list), to split a fleet -->
+  <!-- with use_sim_time, the managers of a split fleet (node names, the clock's first), stepped in one
+       lockstep: see fleet_two_hosts.launch; [] this manager alone -->
+  <arg name="managers" default="[]"/>
+  <arg name="join_timeout" default="60.0"/>      <!-- s the clock of a split fleet waits for every manager -->
   <arg name="manager" default="fleet_manager"/>  <!-- node name: a second manager needs another one -->
   <arg name="machine" default=""/>               <!-- run the manager on this <machine> (see fleet_two_hosts.launch) -->
   <arg name="threads" default="2"/>
@@ -68,6 +72,8 @@
     <param if="$(arg use_sim_time)" name="sim_clock/real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/autostart" value="$(arg autostart)"/>
     <param if="$(arg use_sim_time)" name="sim_clock/clock_period" type="double" value="$(arg clock_period)"/>
+    <rosparam if="$(arg use_sim_time)" param="sim_clock/managers" subst_value="true">$(arg managers)</rosparam>
+    <param if="$(arg use_sim_time)" name="sim_clock/join_timeout" type="double" value="$(arg join_timeout)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="romeo" type="fleet_rviz" name="rviz" args="$(arg fleet)"/>

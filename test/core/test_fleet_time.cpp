@@ -11,6 +11,7 @@
 #include "romeo/core/fleet/fleet_config.h"
 #include "romeo/core/fleet/fleet_registry.h"
 #include "romeo/core/sensors/sonar_ring.h"
+#include "romeo/core/time/lockstep_rounds.h"
 #include "romeo/core/time/step_barrier.h"
 
 namespace romeo
@@ -119,6 +120,77 @@ Eigen::Isometry3d isometry(const Planar& p)
 double yawOf(const Eigen::Isometry3d& t)
 {
   return std::atan2(t.linear()(1, 0), t.linear()(0, 0));
+}
+
+TEST(LockstepRounds, AStepIsCompleteOnceEveryManagerReportedIt)
+{
+  LockstepRounds r({ "/fleet_a", "/fleet_b" });
+  EXPECT_EQ(r.report("/fleet_b", 1.0, { 3 }), "");
+  EXPECT_FALSE(r.complete(1.0));
+  EXPECT_EQ(r.missing(1.0), std::vector<std::string>{ "/fleet_a" });
+  EXPECT_EQ(r.report("/fleet_a", 1.01, { 1, 2 }), "");  // a later step does not complete this one
+  EXPECT_FALSE(r.complete(1.0));
+  EXPECT_EQ(r.report("/fleet_a", 1.0, { 1, 2 }), "");
+  EXPECT_TRUE(r.complete(1.0));
+  EXPECT_TRUE(r.missing(1.0).empty());
+  EXPECT_FALSE(r.complete(1.01));
+  EXPECT_EQ(r.missing(1.01), std::vector<std::string>{ "/fleet_b" });
+  r.drop(1.0);
+  EXPECT_FALSE(r.complete(1.0));
+  EXPECT_EQ(r.missing(2.0), (std::vector<std::string>{ "/fleet_a", "/fleet_b" }));
+}
+
+TEST(LockstepRounds, StrangersAndSharedRobotIdsAreRefusedByName)
+{
+  LockstepRounds r({ "/fleet_a", "/fleet_b" });
+  EXPECT_EQ(r.report("/fleet_a", 1.0, { 1, 2 }), "");
+  EXPECT_EQ(r.report("/fleet_b", 1.0, { 2 }), "robot id 2 is a vehicle of manager '/fleet_a' and of manager '/fleet_b'");
+  EXPECT_FALSE(r.complete(1.0)) << "a refused report counts for nothing";
+  EXPECT_EQ(r.report("/other_fleet", 1.0, { 9 }),
+            "manager '/other_fleet' reports to this fleet's clock but is not one of its managers");
+  EXPECT_THROW(LockstepRounds({}), std::invalid_argument);
+  EXPECT_THROW(LockstepRounds({ "/a", "/a" }), std::invalid_argument);
+}
+
+TEST(FleetRegistry, StatesAtATimeAndBodiesInRobotIdOrderWhoeverAddedThem)
+{
+  // Two managers of one fleet: A has 1 and 3, B has 2; each learns the others' bodies later. Both list
+  // the bodies as one manager holding 1, 2, 3 does.
+  const Eigen::Vector3d lo(-0.4, -0.7, 0.0), hi(2.2, 0.7, 2.0);
+  auto at = [](double x, double t) {
+    BodyState s;
+    s.t = t;
+    s.world_from_base = Eigen::Translation3d(x, 0.0, 0.0) * Eigen::Isometry3d::Identity();
+    return s;
+  };
+  FleetRegistry one, a, b;
+  for (int id : { 1, 2, 3 })
+    one.post(one.add(id, lo, hi), at(4.0 * id, 0.0));
+  a.post(a.add(3, lo, hi), at(12.0, 0.0));
+  a.post(a.add(1, lo, hi), at(4.0, 0.0));
+  b.post(b.add(2, lo, hi), at(8.0, 0.0));
+  for (const OwnedState& s : a.statesAt(0.0, [](int) { return true; }))
+    b.post(b.add(s.owner, s.min, s.max), s.state);
+  for (const OwnedState& s : b.statesAt(0.0, [](int owner) { return owner == 2; }))
+    a.post(a.add(s.owner, s.min, s.max), s.state);
+  EXPECT_EQ(a.statesAt(0.0, [](int) { return true; }).size(), 3u);
+  for (FleetRegistry* r : { &one, &a, &b })
+  {
+    const std::vector<PlacedBox> boxes = r->bodiesAt(0.1, 0, Eigen::Vector3d::Zero(), 100.0);
+    ASSERT_EQ(boxes.size(), 3u);
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_EQ(boxes[i].owner, i + 1);
+      EXPECT_EQ(boxes[i].world_from_body.translation().x(), 4.0 * (i + 1));
+    }
+  }
+  // The latest state at or before the time asked: none before the first post.
+  EXPECT_TRUE(a.statesAt(-0.5, [](int) { return true; }).empty());
+  a.post(0, at(12.5, 0.01));  // robot 3 steps; robot 1 has not yet
+  const std::vector<OwnedState> latest = a.statesAt(0.5, [](int owner) { return owner != 2; });
+  ASSERT_EQ(latest.size(), 2u);
+  for (const OwnedState& s : latest)
+    EXPECT_EQ(s.state.t, s.owner == 3 ? 0.01 : 0.0) << s.owner;
 }
 
 TEST(FleetRegistry, OthersAtTheTimeOfTheCastStrictlyFromThePast)

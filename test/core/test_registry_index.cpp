@@ -61,6 +61,8 @@ public:
         continue;
       out.push_back(box);
     }
+    // In robot-id order, a robot's bodies in the order added.
+    std::stable_sort(out.begin(), out.end(), [](const PlacedBox& a, const PlacedBox& b) { return a.owner < b.owner; });
     return out;
   }
   bool stateAt(int owner, double t, BodyState& out) const

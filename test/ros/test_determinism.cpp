@@ -4,6 +4,9 @@
 // does not depend on who else listens or since when: a run recorded late and on a subset of the topics
 // receives the same bytes as the run recorded in full from the start. The first run also listens to
 // /diagnostics (wall-time health reports, filled only while someone listens): the streams must not care.
+// And the same fleet split over two managers (fleet_two_hosts.launch on this machine, one vehicle each,
+// in one lockstep) publishes the same bytes as in one manager: each vehicle's laser and sonars see the
+// other, which lives in the other manager.
 #include <algorithm>
 #include <map>
 #include <string>
@@ -82,6 +85,7 @@ struct Plan
   bool tf = true;
   double subscribe_at = 0.0;        // s of simulated time; 0: before time starts (and wait for every connection)
   bool diagnostics = false;         // also subscribe to /diagnostics
+  bool split = false;               // the fleet over two managers (fleet_two_hosts.launch), 31 and 32 apart
 };
 
 /// *statuses counts the diagnostic statuses that arrived (Plan::diagnostics).
@@ -89,10 +93,13 @@ Streams record(const Plan& plan, std::size_t* statuses = nullptr)
 {
   Streams streams;
   const std::string fleet = std::string(ROMEO_TEST_DATA) + "/fleet/determinism.yaml";
-  const romeo_test::Child launch = romeo_test::spawnInGroup(
-      { "roslaunch", "romeo", "fleet.launch", "fleet:=" + fleet, "use_sim_time:=true", "real_time_factor:=2",
-        "autostart:=false", "world_markers:=false", "seed:=7", "clock_period:=0.01" },
-      "/tmp/romeo_determinism.out");
+  std::vector<std::string> cmd = { "roslaunch", "romeo", plan.split ? "fleet_two_hosts.launch" : "fleet.launch",
+                                   "fleet:=" + fleet, "use_sim_time:=true", "real_time_factor:=2", "autostart:=false",
+                                   "world_markers:=false", "seed:=7", "clock_period:=0.01" };
+  if (plan.split)
+    cmd.insert(cmd.end(), { "ids_a:=[31]", "ids_b:=[32]" });
+  const std::string clock_manager = plan.split ? "/fleet_manager_a" : "/fleet_manager";
+  const romeo_test::Child launch = romeo_test::spawnInGroup(cmd, "/tmp/romeo_determinism.out");
   ros::NodeHandle nh;
   const std::vector<std::string> all = everyTopic();
   std::vector<ros::Subscriber> subs;
@@ -142,7 +149,7 @@ Streams record(const Plan& plan, std::size_t* statuses = nullptr)
           const bool known = std::count(all.begin(), all.end(), t.name) > 0;
           found += known;
           if (!known && t.name != "/clock" && t.name != "/tf" && t.name != "/tf_static" && t.name != "/diagnostics" &&
-              t.name.rfind("/rosout", 0) != 0)
+              t.name.rfind("/rosout", 0) != 0 && t.name.rfind("/fleet_clock/", 0) != 0)
             extra.push_back(t.name);
         }
         return found == all.size();
@@ -182,8 +189,8 @@ Streams record(const Plan& plan, std::size_t* statuses = nullptr)
     else
       EXPECT_TRUE(waitFor([&] { return clock_sub.getNumPublishers() > 0; }, 30.0));
     std_srvs::Empty go;
-    EXPECT_TRUE(ros::service::waitForService("/fleet_manager/sim_clock/start", 10000));
-    EXPECT_TRUE(ros::service::call("/fleet_manager/sim_clock/start", go));
+    EXPECT_TRUE(ros::service::waitForService(clock_manager + "/sim_clock/start", 10000));
+    EXPECT_TRUE(ros::service::call(clock_manager + "/sim_clock/start", go));
     if (plan.subscribe_at > 0.0)
     {
       // As `rosbag record` started after the launch: the simulation has been running unobserved.
@@ -243,13 +250,30 @@ const Streams& fullRun()
   return streams;
 }
 
-TEST(Determinism, TwoRunsPublishBitIdenticalStreams)
+/// The streams keyed by topic (and child frame) alone: which manager publishes a vehicle's topics differs
+/// between a fleet in one manager and a split one.
+Streams withoutPublishers(const Streams& s)
 {
-  const Streams& a = fullRun();
-  const Streams b = record(Plan{ everyTopic(), true, 0.0 });
-  ASSERT_FALSE(a.empty());
-  EXPECT_GT(g_full_run_statuses, 50u) << "the first run's diagnostics were not running";
-  std::size_t compared = 0, streams = 0;
+  Streams out;
+  for (const auto& kv : s)
+  {
+    const std::size_t a = kv.first.find('|');
+    if (a == std::string::npos)
+    {
+      out[kv.first] = kv.second;
+      continue;
+    }
+    const std::size_t b = kv.first.find('|', a + 1);
+    out[kv.first.substr(0, a) + (b == std::string::npos ? "" : kv.first.substr(b))] = kv.second;
+  }
+  return out;
+}
+
+/// Every stream of a is in b, the same bytes message by message up to kCompareUntil; *compared: the
+/// messages compared, *streams: the streams.
+void expectSameStreams(const Streams& a, const Streams& b, std::size_t* compared, std::size_t* streams)
+{
+  *compared = *streams = 0;
   for (const auto& kv : a)
   {
     const std::vector<const Stamped*> sa = upTo(kv.second, kCompareUntil);
@@ -269,10 +293,20 @@ TEST(Determinism, TwoRunsPublishBitIdenticalStreams)
                                      << " s)";
     for (std::size_t i = 0; i < sa.size(); ++i)
       ASSERT_EQ(sa[i]->bytes, sb[i]->bytes) << kv.first << " message " << i << " at " << sa[i]->t << " s";
-    compared += sa.size();
-    ++streams;
+    *compared += sa.size();
+    ++*streams;
   }
   EXPECT_EQ(a.size(), b.size());
+}
+
+TEST(Determinism, TwoRunsPublishBitIdenticalStreams)
+{
+  const Streams& a = fullRun();
+  const Streams b = record(Plan{ everyTopic(), true, 0.0 });
+  ASSERT_FALSE(a.empty());
+  EXPECT_GT(g_full_run_statuses, 50u) << "the first run's diagnostics were not running";
+  std::size_t streams = 0, compared = 0;
+  expectSameStreams(a, b, &compared, &streams);
   // Every topic of every vehicle is a stream (one publisher each), besides /clock and the transforms.
   for (const std::string& topic : everyTopic())
     EXPECT_TRUE(std::any_of(a.begin(), a.end(), [&](const auto& kv) { return kv.first.rfind(topic + "|", 0) == 0; }))
@@ -345,6 +379,23 @@ TEST(Determinism, ALateSubscriberToSomeTopicsReceivesTheSameBytes)
   std::printf("  late subscriber: compared %zu streams, %zu messages byte for byte\n", streams, compared);
   RecordProperty("late_streams", static_cast<int>(streams));
   RecordProperty("late_messages_compared", static_cast<int>(compared));
+}
+// The fleet over two managers, one vehicle each, in one lockstep: the same bytes on every topic as in one
+// manager. The vehicles see each other in the scenario, so the scans and sonar ranges compared include the
+// other manager's vehicle (and test_fleet_see_each_other's split run checks such a hit by distance).
+TEST(Determinism, AFleetSplitOverTwoManagersPublishesTheSameStreams)
+{
+  Plan plan{ everyTopic(), true, 0.0 };
+  plan.split = true;
+  const Streams split = withoutPublishers(record(plan));
+  const Streams one = withoutPublishers(fullRun());
+  ASSERT_FALSE(one.empty());
+  std::size_t streams = 0, compared = 0;
+  expectSameStreams(one, split, &compared, &streams);
+  EXPECT_GT(compared, 5000u);
+  std::printf("  split over two managers: compared %zu streams, %zu messages byte for byte\n", streams, compared);
+  RecordProperty("split_streams", static_cast<int>(streams));
+  RecordProperty("split_messages_compared", static_cast<int>(compared));
 }
 }  // namespace
 

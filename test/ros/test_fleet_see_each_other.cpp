@@ -1,5 +1,6 @@
-// Over ROS: a 3-vehicle fleet in one manager; robots 11 and 12 face each other, and each one's laser sees
-// the other's body (the URDF box) at the right distance.
+// Over ROS: a 3-vehicle fleet in one manager (fleet_see_each_other.test) or split over two managers in one
+// lockstep (fleet_see_each_other_split.test: 12 in the other manager); robots 11 and 12 face each other,
+// and each one's laser sees the other's body (the URDF box) at the right distance.
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -154,9 +154,16 @@ std::shared_ptr<FleetRegistry::Snapshot> FleetRegistry::build(double t) const
   snap->t = t;
   std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
   snap->boxes.reserve(bodies_.size());
+  // In robot-id order (then the order added): the same whichever manager added which body, so that a
+  // fleet split over managers places its bodies as one manager does.
+  std::vector<const Body*> order;
+  order.reserve(bodies_.size());
   for (const auto& kv : bodies_)
+    order.push_back(kv.second.get());
+  std::stable_sort(order.begin(), order.end(), [](const Body* a, const Body* b) { return a->owner < b->owner; });
+  for (const Body* body : order)
   {
-    const Body& b = *kv.second;
+    const Body& b = *body;
     PlacedBox box;
     {
       std::lock_guard<std::mutex> body_lock(b.mutex);
@@ -243,6 +250,25 @@ std::vector<PlacedBox> FleetRegistry::bodiesAt(double t, int skip_owner, const E
     if ((snap->centres[i] - near).norm() > radius + snap->reach[i])
       continue;
     out.push_back(b);
+  }
+  return out;
+}
+
+std::vector<OwnedState> FleetRegistry::statesAt(double t, const std::function<bool(int owner)>& include) const
+{
+  std::vector<OwnedState> out;
+  std::shared_lock<std::shared_mutex> lock(bodies_mutex_);
+  for (const auto& kv : bodies_)
+  {
+    const Body& b = *kv.second;
+    if (!include(b.owner))
+      continue;
+    std::lock_guard<std::mutex> body_lock(b.mutex);
+    if (b.count == 0)
+      continue;
+    const BodyState& s = b.at(b.latestBefore(t, false));
+    if (s.t <= t)
+      out.push_back(OwnedState{ b.owner, b.min, b.max, s });
   }
   return out;
 }

@@ -16,7 +16,8 @@ class SimClockNodelet : public nodelet::Nodelet
   void onInit() override
   {
     startComponent(getName(), impl_, [this] {
-      return std::make_unique<SimClock>(getPrivateNodeHandle(), managerContext().barrier, readSimClockConfig(getPrivateNodeHandle()), getName());
+      return std::make_unique<SimClock>(getPrivateNodeHandle(), managerContext(), readSimClockConfig(getPrivateNodeHandle()),
+                                        getName());
     });
   }
   std::unique_ptr<SimClock> impl_;

@@ -21,6 +21,8 @@ void SimClockConfig::validate() const
   requireInRange("clock_period", clock_period, 0.0, 10.0);
   if (wait_for < 0)
     throw ConfigError("wait_for", "must be >= 0");
+  if (!fleet.managers.empty())
+    fleet.validate();
 }
 
 SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
@@ -33,15 +35,24 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "wait_for", c.wait_for);
   readParam(pnh, "autostart", c.autostart);
   readParam(pnh, "clock_period", c.clock_period);
+  if (pnh.hasParam("managers") && !pnh.getParam("managers", c.fleet.managers))
+    throw ConfigError("managers", "must be a list of manager node names, e.g. [/fleet_manager_a, /fleet_manager_b]");
+  readParam(pnh, "join_timeout", c.fleet.join_timeout);
+  readParam(pnh, "stall_report", c.fleet.stall_report);
   c.validate();
   return c;
 }
 
-SimClock::SimClock(ros::NodeHandle pnh, StepBarrier& barrier, const SimClockConfig& config, const std::string& log_name)
-  : barrier_(barrier), config_(config), log_name_(log_name), started_(config.autostart)
+SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockConfig& config,
+                   const std::string& log_name)
+  : barrier_(context.barrier), config_(config), log_name_(log_name), started_(config.autostart)
 {
+  if (!config_.fleet.managers.empty())
+    fleet_ = std::make_unique<FleetLockstep>(config_.fleet, context.fleet, ros::this_node::getName(), log_name);
   // Latched: a node that starts while time is held (or between thinned ticks) learns the time at once.
-  clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+  // A split fleet has one /clock, its clock's.
+  if (!fleet_ || fleet_->isClock())
+    clock_pub_ = pnh.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
   start_srv_ = pnh.advertiseService("start", &SimClock::startCb, this);
   thread_ = std::thread(&SimClock::run, this);
 }
@@ -61,6 +72,8 @@ bool SimClock::startCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
 
 void SimClock::publish(double t)
 {
+  if (!clock_pub_)
+    return;
   rosgraph_msgs::Clock::Ptr msg(new rosgraph_msgs::Clock);
   msg->clock.fromSec(t);
   clock_pub_.publish(msg);
@@ -76,7 +89,9 @@ void SimClock::run()
   auto tickTime = [&](std::int64_t i) { return ros::Time(config_.start_time) + ros::Duration(config_.step * i); };
   barrier.start(tickTime(0).toSec());
   publish(tickTime(0).toSec());
-  while (!stop_ && (!started_ || barrier.size() < static_cast<std::size_t>(config_.wait_for)))
+  // A split fleet's other managers follow its clock, which holds them until it starts.
+  const bool follower = fleet_ && !fleet_->isClock();
+  while (!stop_ && ((!started_ && !follower) || barrier.size() < static_cast<std::size_t>(config_.wait_for)))
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   barrier.start(tickTime(0).toSec());  // for the members that joined while time was held
   ROS_INFO("[%s] simulated time starts at %.3f s, step %.4f s, real_time_factor %g (%zu barrier members)",
@@ -97,10 +112,17 @@ void SimClock::run()
         ROS_WARN("[%s] simulated time held at %.3f s by %s", log_name_.c_str(), t, barrier.holder(t, config_.lag).c_str());
       }
     }
+    // A split fleet: the other managers complete t too, and their vehicles at t join the registry.
+    if (fleet_)
+    {
+      fleet_->done(t);
+      if (!fleet_->advance(t, stop_))
+        break;
+    }
     // Every vehicle has completed t: the sensors due at t can take it from the registry now.
     barrier.dispatch(t);
     ++k;
-    if (config_.real_time_factor > 0.0)
+    if (config_.real_time_factor > 0.0 && (!fleet_ || fleet_->isClock()))
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
                                                      config_.step * k / config_.real_time_factor)));
     const double next = tickTime(k).toSec();

@@ -5,13 +5,14 @@
 // Cost per query does not grow with the fleet: the boxes placed at a time t are computed once per t (a
 // snapshot of every body, N extrapolations) and binned on a grid, so a cast asks only the cells within its
 // reach; a vehicle's own state is found through its owner id. The answers are those of asking every body:
-// the same boxes, in the order the bodies were added.
+// the same boxes, in robot-id order.
 #ifndef ROMEO_CORE_FLEET_FLEET_REGISTRY_H
 #define ROMEO_CORE_FLEET_FLEET_REGISTRY_H
 
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -35,6 +36,15 @@ struct BodyState
   double yaw_rate = 0.0;                                            ///< rad/s about z
 };
 
+/// A body's state with its owner and box (what one manager tells the others of a split fleet).
+struct OwnedState
+{
+  int owner = -1;                               ///< robot id
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< m, base_link
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();  ///< m, base_link
+  BodyState state;
+};
+
 /// Thread-safe: posts, queries, adds and removes may come from any thread.
 class FleetRegistry
 {
@@ -53,8 +63,12 @@ public:
   /// Every body except skip_owner's whose box may come within radius (m) of `near`, placed at time t:
   /// from its latest state strictly before t, moved along its arc to t. Strictly before: with the
   /// lockstep clock every vehicle has posted the previous step when any vehicle casts at t, so the
-  /// answer does not depend on which vehicle stepped first. In the order the bodies were added.
+  /// answer does not depend on which vehicle stepped first. In robot-id order (bodies of one owner in
+  /// the order they were added), so the same whichever manager added them.
   std::vector<PlacedBox> bodiesAt(double t, int skip_owner, const Eigen::Vector3d& near, double radius) const;
+
+  /// The latest state at or before t of every body whose owner passes include() (bodies with none left out).
+  std::vector<OwnedState> statesAt(double t, const std::function<bool(int owner)>& include) const;
 
   /// The state of owner's body at time t: the latest state at or before t, moved along its arc to t.
   /// False when the owner has posted nothing yet.

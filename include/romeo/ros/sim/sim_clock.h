@@ -1,18 +1,22 @@
 // The simulated clock: publishes /clock (rosgraph_msgs/Clock) in steps of `step` seconds at
-// real_time_factor times wall speed (0 = as fast as possible), holding each step until the process's
+// real_time_factor times wall speed (0 = as fast as possible), holding each step until the manager's
 // StepBarrier is clear, so that every MotionSimulator steps exactly once per tick and no consumer falls
-// behind. Runs on wall time in its own thread (a sim-time timer would wait on itself).
+// behind. Runs on wall time in its own thread (a sim-time timer would wait on itself). With `managers`,
+// the fleet is split over those managers and every step also waits for all of them (fleet_lockstep.h):
+// the first one's clock publishes /clock and paces the fleet, the others follow it.
 #ifndef ROMEO_ROS_SIM_SIM_CLOCK_H
 #define ROMEO_ROS_SIM_SIM_CLOCK_H
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 
-#include "romeo/core/time/step_barrier.h"
+#include "romeo/core/common/manager_context.h"
+#include "romeo/ros/sim/fleet_lockstep.h"
 
 namespace romeo
 {
@@ -29,6 +33,7 @@ struct SimClockConfig
   bool autostart = true;          ///< false: hold at start_time until ~start is called
   double clock_period = 0.0;      ///< s of simulated time between /clock messages (0: every tick); the
                                   ///< steps themselves are never thinned, only what the graph hears
+  FleetLockstepConfig fleet;      ///< `managers`, `join_timeout`, `stall_report`; no managers: this one alone
 
   void validate() const;
 };
@@ -40,8 +45,9 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& private_nh);
 class SimClock
 {
 public:
-  /// barrier: the manager's lockstep gate, which this clock drives (it outlives this).
-  SimClock(ros::NodeHandle private_nh, StepBarrier& barrier, const SimClockConfig& config, const std::string& log_name);
+  /// context: the manager's (its barrier, which this clock drives, and its vehicles; it outlives this).
+  SimClock(ros::NodeHandle private_nh, ManagerContext& context, const SimClockConfig& config,
+           const std::string& log_name);
   ~SimClock();
 
 private:
@@ -51,6 +57,7 @@ private:
 
   StepBarrier& barrier_;
   SimClockConfig config_;
+  std::unique_ptr<FleetLockstep> fleet_;  ///< with `managers`
   std::string log_name_;
   ros::Publisher clock_pub_;
   ros::ServiceServer start_srv_;

@@ -1,0 +1,99 @@
+// The lockstep of one fleet over several managers (on one host or many, one ROS master): each manager's
+// SimClock steps its own vehicles; once this manager has completed t (vehicles stepped, consumers within
+// the lag) it publishes its vehicles' states at t on /fleet_clock/done, and it goes on only when the clock
+// (the first of `managers`) publishes /fleet_clock/advance for t, which carries every manager's states at
+// t. The others' vehicles enter this manager's FleetRegistry before its sensors cast at t (casts take the
+// states strictly before their time), so lasers and sonars see every vehicle of the fleet as one manager
+// would. ROS messages on the shared master, nothing else; each report is repeated until answered, so a
+// manager that connects late loses nothing. Times: seconds of simulated time; timeouts in wall seconds.
+#ifndef ROMEO_ROS_SIM_FLEET_LOCKSTEP_H
+#define ROMEO_ROS_SIM_FLEET_LOCKSTEP_H
+
+#include <atomic>
+#include <condition_variable>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include "romeo/FleetAdvance.h"
+#include "romeo/FleetStep.h"
+#include "romeo/core/fleet/fleet_registry.h"
+#include "romeo/core/time/lockstep_rounds.h"
+
+namespace romeo
+{
+
+/// The SimClock parameters of a split fleet.
+struct FleetLockstepConfig
+{
+  std::vector<std::string> managers;  ///< `managers`: node names of the fleet's managers, the clock's first
+  double join_timeout = 60.0;         ///< s the clock waits at the start for every manager's first report
+  double stall_report = 3.0;          ///< s without a report before the missing manager is named (again)
+
+  void validate() const;
+};
+
+class FleetLockstep
+{
+public:
+  /// self: this manager's node name, one of config.managers; fleet: this manager's registry. Throws
+  /// ConfigError if managers does not name self, std::runtime_error if another clock already advances
+  /// /fleet_clock on this master.
+  FleetLockstep(const FleetLockstepConfig& config, FleetRegistry& fleet, const std::string& self,
+                const std::string& log_name);
+  ~FleetLockstep();
+  FleetLockstep(const FleetLockstep&) = delete;
+  FleetLockstep& operator=(const FleetLockstep&) = delete;
+
+  bool isClock() const { return self_ == config_.managers.front(); }
+  /// This manager has completed t: its own vehicles' states at t go to the clock.
+  void done(double t);
+  /// Waits until the fleet has completed t (the clock: every manager reported it, then it advances the
+  /// fleet); the others' states at t are then in the registry. False if stopped, or if the fleet cannot go
+  /// on (a FATAL has said why: a manager that never joined, a robot id in two managers, a second clock).
+  bool advance(double t, const std::atomic<bool>& stop);
+
+private:
+  void doneCb(const FleetStep::ConstPtr& m);
+  void advanceCb(const FleetAdvance::ConstPtr& m);
+  void fail(const std::string& why);  ///< call with mutex_ held
+  void take(const FleetAdvance& a);   ///< the others' states into the registry (clock thread)
+  std::string absent(const std::vector<std::string>& managers) const;
+  std::vector<std::string> advancers() const;  ///< the nodes publishing /fleet_clock/advance, but this one
+
+  FleetLockstepConfig config_;
+  FleetRegistry& fleet_;
+  std::string self_, log_name_;
+  struct Remote
+  {
+    int handle;     ///< in the registry
+    double last_t;  ///< s, the latest state posted
+    bool posted;
+  };
+  std::map<int, Remote> remote_;  ///< the other managers' vehicles by robot id (clock thread)
+  FleetStep last_done_;        ///< repeated until the fleet advances past it
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  LockstepRounds rounds_;                                   ///< the clock's
+  std::map<double, std::map<std::string, FleetStep>> reports_;  ///< the clock's: by time, by manager
+  std::map<double, FleetAdvance::ConstPtr> advances_;       ///< received, not yet taken
+  FleetAdvance::ConstPtr last_advance_;                     ///< the clock's, repeated until the next
+  double advanced_t_ = -1.0;                                ///< the last time the fleet completed
+  std::string failure_;
+
+  ros::NodeHandle nh_;
+  ros::CallbackQueue queue_;  ///< its own, so that the clock thread's waits never hold a worker
+  ros::Publisher done_pub_, advance_pub_;
+  ros::Subscriber done_sub_, advance_sub_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_ROS_SIM_FLEET_LOCKSTEP_H

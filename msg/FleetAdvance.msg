@@ -1,0 +1,6 @@
+# The clock of a split fleet, on /fleet_clock/advance: every manager has completed t (docs/fleets.md).
+# Each manager takes the others' vehicles into its registry, hands out the sensors' times up to t, and
+# steps its vehicles to t + step.
+string clock            # the clock's manager (node name)
+float64 t               # s of simulated time
+FleetStep[] steps       # every manager's report of t

@@ -1,0 +1,10 @@
+# One manager's vehicles once it has completed a lockstep step, on /fleet_clock/done (a fleet split over
+# several managers: docs/fleets.md). Per vehicle i: ids[i], boxes[6i..6i+5], poses[12i..12i+11], ...
+string manager          # the manager's node name
+float64 t               # s of simulated time: every vehicle stepped to t, every consumer within the lag
+int32[] ids             # robot ids
+float64[] times         # s, the time of each vehicle's state (its latest at or before t)
+float64[] boxes         # m, base_link: min x, y, z, max x, y, z
+float64[] poses         # world_from_base (map): rotation row by row (9), then translation (3)
+float64[] speeds        # m/s along base_link x
+float64[] yaw_rates     # rad/s about z
