@@ -13,7 +13,10 @@ range values delivered per simulated second, the CPU of the simulation and of th
 CPU per vehicle and simulated second, the memory and the start-up time. --diagnostics off|idle|listened:
 diagnostic_period 0, the default (nobody subscribes to /diagnostics), or the default with this script
 subscribed to /diagnostics (every component then fills and publishes its statuses once a second; the
-statuses received per wall second are printed). Not a test: it prints figures.
+statuses received per wall second are printed). --managers 1,2,4: the fleet split over K managers (processes
+here, in one lockstep: docs/fleets.md), vehicles dealt round-robin; the wall time per physics step is
+printed, from which the lockstep's cost per step follows (K managers against one, same fleet). Consumers
+none or external only with K > 1. Not a test: it prints figures.
 Run it through scripts/scale_benchmark."""
 import argparse
 import math
@@ -184,7 +187,27 @@ def wait_log(path, text, deadline):
     return False
 
 
-def run(n, mode, factor, args, port):
+def split_launch(path, fleet, n, k, common, flags):
+    """A launch file running the fleet over k managers, vehicles dealt round-robin; the first manager loads
+    the fleet's parameters and its tally gives simulated time."""
+    names = [f"/fleet_manager_{i}" for i in range(k)]
+    lines = ["<launch>"]
+    for i in range(k):
+        ids = [v for v in range(1, n + 1) if (v - 1) % k == i]
+        args = dict(common)
+        args.update({"fleet": fleet, "manager": names[i][1:], "ids": "[" + ", ".join(map(str, ids)) + "]",
+                     "managers": "[" + ", ".join(names) + "]", "params": "true" if i == 0 else "false"})
+        if i == 0:
+            args.update(flags)
+        lines.append('  <include file="$(find romeo)/launch/fleet.launch">')
+        lines += [f'    <arg name="{a}" value="{v}"/>' for a, v in args.items()]
+        lines.append("  </include>")
+    lines.append("</launch>")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def run(n, mode, factor, args, port, k=1):
     import rospy
     # Line-buffered logs: the start of simulated time is read from the launch output.
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROSCONSOLE_STDOUT_LINE_BUFFERED="1")
@@ -197,13 +220,22 @@ def run(n, mode, factor, args, port):
         # The manager's tally gives simulated time in every mode (it completes each second as the clock
         # passes it, or once every consumer nodelet has); the external consumer counts on its own topic.
         flags = {"none": ["tally:=true"], "manager": ["consumers:=true"], "external": ["tally:=true"]}[mode]
+        common = {"use_sim_time": "true", "real_time_factor": f"{factor}", "world_markers": "false",
+                  "threads": f"{args.threads}", "diagnostic_period": f"{0.0 if args.diagnostics == 'off' else 1.0}"}
+        if k > 1:
+            if k > n:
+                return f"{k} managers for {n} vehicles: a manager without vehicles is not a split"
+            if mode == "manager":
+                return "consumers 'manager' with more than one manager: not supported (each would tally alone)"
+            launch_file = os.path.join(d, f"fleet{n}_{k}.launch")
+            split_launch(launch_file, path, n, k, common, dict(f.split(":=") for f in flags))
+            cmd = ["roslaunch", "-p", str(port), launch_file]
+        else:
+            cmd = (["roslaunch", "-p", str(port), "romeo", "fleet.launch", f"fleet:={path}"] +
+                   [f"{a}:={v}" for a, v in common.items()] + flags)
         t_launch = time.time()
         with open(log, "w") as out:
-            launch = subprocess.Popen(
-                ["roslaunch", "-p", str(port), "romeo", "fleet.launch", f"fleet:={path}", "use_sim_time:=true",
-                 f"real_time_factor:={factor}", "world_markers:=false", f"threads:={args.threads}",
-                 f"diagnostic_period:={0.0 if args.diagnostics == 'off' else 1.0}"] + flags,
-                env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+            launch = subprocess.Popen(cmd, env=env, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
         consumer = None
         try:
             deadline = t_launch + 120.0 + 1.0 * n
@@ -288,6 +320,7 @@ def run(n, mode, factor, args, port):
                 return "too few simulated seconds to measure"
             sim = s1 - s0
             res["rtf"] = sim / (w1 - w0)
+            res["us_per_step"] = 1e6 * 0.01 * (w1 - w0) / sim if sim > 0 else float("nan")  # physics step 0.01 s
             res["cpu_sim"] = 100.0 * (c1 - c0) / (w1 - w0)
             res["cpu_consumer"] = 100.0 * (k1 - k0) / (w1 - w0)
             res["demand"] = 100.0 * (d1 - d0) / (w1 - w0)
@@ -356,6 +389,7 @@ def fmt(res, n, mode):
         delivered = f"{'?':>10} {'?':>11} {'no data':>8}"
     return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} {res['demand']:>6.0f} "
             f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"
+            + f" {res['us_per_step']:>8.0f}"
             + (f" {res['statuses']:>10.0f}" if "statuses" in res else "")), want_msgs, want_ranges
 
 
@@ -372,6 +406,7 @@ def main():
     p.add_argument("--profile", metavar="DIR", help="also record each run with perf (into DIR) and print where "
                    "the CPU goes, per component (scripts/profile_split.py)")
     p.add_argument("--profile-hz", type=int, default=499, help="perf sampling rate")
+    p.add_argument("--managers", default="1", help="managers the fleet is split over, comma-separated (e.g. 1,2,4)")
     p.add_argument("--diagnostics", default="idle", choices=("off", "idle", "listened"),
                    help="off: diagnostic_period 0; idle: the default, nobody listens; listened: this script "
                         "subscribes to /diagnostics")
@@ -382,6 +417,7 @@ def main():
         if m not in MODES:
             p.error(f"--consumers: unknown mode '{m}' (none, manager, external)")
     factors = [float(f) for f in args.factors.split(",")]
+    managers = [int(k) for k in args.managers.split(",")]
     exp = expected_per_vehicle()
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     print(f"romeo scale benchmark: {' '.join(sys.argv[1:]) or '(defaults)'}")
@@ -395,26 +431,27 @@ def main():
           "(checked against the configuration every second); CPU % of one core of the launch (manager, master, "
           "rosout) and of the external consumer; CPU they wanted (ran or waited to run: on a busy machine, what "
           "they would have used); CPU us per vehicle and simulated second (both); resident MiB (both); seconds "
-          "from roslaunch to simulated time starting")
-    print(f"{'vehicles':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
-          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6}"
+          "from roslaunch to simulated time starting; wall us per physics step (0.01 s)")
+    print(f"{'vehicles':>8} {'managers':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
+          f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6} {'us/step':>8}"
           + (f" {'statuses/s':>10}" if args.diagnostics == "listened" else ""))
     port = 11611
     profiles = []
     if args.profile:
         os.makedirs(args.profile, exist_ok=True)
     for n in sizes:
-        for mode in modes:
-            for factor in factors:
-                # A fresh rospy per run: each run has its own master.
-                port += 1
-                r = subprocess.run([sys.executable, __file__, "--one", str(n), mode, str(factor), str(port)]
-                                   + sys.argv[1:], capture_output=True, text=True)
-                lines = r.stdout.rstrip().splitlines()
-                line = lines[-1] if lines else "failed: " + r.stderr[-300:]
-                req = "flat out" if factor == 0 else f"{factor:g}x"
-                print(f"{n:>8} {mode:>9} {req:>9} {line}", flush=True)
-                profiles.append((n, mode, req, lines[:-1]))
+        for k in managers:
+            for mode in modes:
+                for factor in factors:
+                    # A fresh rospy per run: each run has its own master.
+                    port += 1
+                    r = subprocess.run([sys.executable, __file__, "--one", str(n), mode, str(factor), str(port), str(k)]
+                                       + sys.argv[1:], capture_output=True, text=True)
+                    lines = r.stdout.rstrip().splitlines()
+                    line = lines[-1] if lines else "failed: " + r.stderr[-300:]
+                    req = "flat out" if factor == 0 else f"{factor:g}x"
+                    print(f"{n:>8} {k:>8} {mode:>9} {req:>9} {line}", flush=True)
+                    profiles.append((n, mode, req, lines[:-1]))
     for n, mode, req, lines in profiles:
         if lines:
             print(f"\nprofile: {n} vehicles, consumers {mode}, {req} (CPU of the manager"
@@ -428,7 +465,7 @@ def main():
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--one":
         signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # clean up (finally) when stopped
-        n, mode, factor, port = sys.argv[2:6]
+        n, mode, factor, port, k = sys.argv[2:7]
         parser = argparse.ArgumentParser()
         parser.add_argument("--sizes")
         parser.add_argument("--consumers")
@@ -441,8 +478,9 @@ if __name__ == "__main__":
         parser.add_argument("--profile")
         parser.add_argument("--profile-hz", type=int, default=499)
         parser.add_argument("--diagnostics", default="idle")
-        a = parser.parse_args(sys.argv[6:])
-        res = run(int(n), mode, float(factor), a, int(port))
+        parser.add_argument("--managers")
+        a = parser.parse_args(sys.argv[7:])
+        res = run(int(n), mode, float(factor), a, int(port), int(k))
         if isinstance(res, dict) and "profile" in res:
             import profile_split
             profile_split.report(*res["profile"])
