@@ -166,6 +166,7 @@ add_library(romeo_ros
   src/ros/sim/sensor_consumer.cpp
   src/ros/sim/fleet_lockstep.cpp
   src/ros/sim/fleet_step.cpp
+  src/ros/sim/sample_schedule.cpp
   src/ros/sim/sim_clock.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "session_doubles.h"
+
 #include "romeo/core/serial/emulated_port.h"
 #include "romeo/core/serial/serial_port.h"
 #include "romeo/core/serial/serial_session.h"
@@ -214,62 +216,6 @@ TEST_F(EmulatedPortTest, NeverReplacesARealFile)
   EmulatedPort device(config(9600), received_.receiver());
   EXPECT_THROW(device.open(), SerialError);
 }
-
-/// A driver's device for the session tests: records bytes, configurations and events.
-struct FakeDevice : SerialDevice
-{
-  std::mutex mutex;
-  std::string bytes;
-  int configured = 0;
-  bool fail_configure = false;
-  void configure(SerialLine& port, const StopFlag&) override
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    ++configured;
-    if (fail_configure)
-      throw SerialError("no answer to the mode command");
-    port.write("RRR", 1.0);
-  }
-  void receive(const char* d, std::size_t n) override
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    bytes.append(d, n);
-  }
-  std::string get()
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    return bytes;
-  }
-};
-
-struct Events
-{
-  std::mutex mutex;
-  std::vector<std::pair<SessionEvent, std::string>> list;
-  SerialSession::Reporter reporter()
-  {
-    return [this](SessionEvent e, const std::string& m, double) {
-      std::lock_guard<std::mutex> lock(mutex);
-      list.emplace_back(e, m);
-    };
-  }
-  int count(SessionEvent e)
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    int n = 0;
-    for (const auto& p : list)
-      n += p.first == e;
-    return n;
-  }
-  std::string first(SessionEvent e)
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (const auto& p : list)
-      if (p.first == e)
-        return p.second;
-    return "";
-  }
-};
 
 SerialSessionConfig sessionConfig(const std::string& port, int baud)
 {

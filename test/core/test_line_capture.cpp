@@ -19,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include "session_doubles.h"
+
 #include "romeo/core/serial/emulated_port.h"
 #include "romeo/core/serial/line_capture.h"
 #include "romeo/core/serial/replay_line.h"
@@ -520,55 +522,6 @@ TEST_F(Replay, AFileThatIsNotACaptureIsRefusedBeforeAnythingPlays)
 
 // --- sessions ---
 
-struct Collecting : SerialDevice
-{
-  std::mutex mutex;
-  std::string bytes;
-  int configured = 0;
-  void configure(SerialLine& line, const StopFlag&) override
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    ++configured;
-    line.write("RRR", 1.0);
-  }
-  void receive(const char* d, std::size_t n) override
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    bytes.append(d, n);
-  }
-  std::string get()
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    return bytes;
-  }
-};
-
-struct EventLog
-{
-  std::mutex mutex;
-  std::vector<std::pair<SessionEvent, std::string>> list;
-  SerialSession::Reporter reporter()
-  {
-    return [this](SessionEvent e, const std::string& m, double) {
-      std::lock_guard<std::mutex> lock(mutex);
-      list.emplace_back(e, m);
-    };
-  }
-  int count(SessionEvent e)
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    int n = 0;
-    for (const auto& p : list)
-      n += p.first == e;
-    return n;
-  }
-  std::string last()
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    return list.empty() ? "" : list.back().second;
-  }
-};
-
 SerialSessionConfig replayConfig(const std::string& file)
 {
   SerialSessionConfig c;
@@ -592,8 +545,8 @@ TEST_F(Replay, ASessionReplaysEverySessionThenFinishes)
           { 5001 * kMs, CaptureKind::Written, "RRR" },
           { 5002 * kMs, CaptureKind::Configured, "" },
           { 5003 * kMs, CaptureKind::Read, "two" } });
-  Collecting device;
-  EventLog events;
+  FakeDevice device;
+  Events events;
   SerialSession session(replayConfig(path_), device, events.reporter());
   EXPECT_EQ(session.linePath(), path_);
   EXPECT_EQ(session.describe(), "replay '" + path_ + "'");
@@ -628,8 +581,8 @@ TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
           { 3 * kMs, CaptureKind::Read, "first" } });
   SerialSessionConfig c = replayConfig(path_);
   c.wait_for_subscribers = true;
-  Collecting device;
-  EventLog events;
+  FakeDevice device;
+  Events events;
   std::atomic<int> asked{ 0 };
   std::atomic<bool> open{ false };
   SerialSession session(c, device, events.reporter());
@@ -649,8 +602,8 @@ TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
 
   // Without wait_for_subscribers the gate is not asked; stop() ends a wait that never opens.
   {
-    Collecting d2;
-    EventLog e2;
+    FakeDevice d2;
+    Events e2;
     std::atomic<int> asked2{ 0 };
     SerialSession s2(replayConfig(path_), d2, e2.reporter());
     s2.start([&] {
@@ -661,8 +614,8 @@ TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
     EXPECT_EQ(asked2, 0);
   }
   {
-    Collecting d3;
-    EventLog e3;
+    FakeDevice d3;
+    Events e3;
     SerialSession s3(c, d3, e3.reporter());
     s3.start([] { return false; });
     const auto t0 = std::chrono::steady_clock::now();
@@ -688,8 +641,8 @@ TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
 TEST_F(Replay, ABadReplayFileStopsTheSessionBeforeItStarts)
 {
   spit(path_, std::string("\x89RLC\r\n\x1a\n\x01\x00\x00\x00", 12) + "12345");
-  Collecting device;
-  EventLog events;
+  FakeDevice device;
+  Events events;
   try
   {
     SerialSession session(replayConfig(path_), device, events.reporter());
@@ -730,8 +683,8 @@ TEST_F(Replay, LiveStatusCountsAndModemLinesNotAvailableOnAPty)
   c.data_timeout = 0.0;
   c.capture = path_;
   c.validate();
-  Collecting device;
-  EventLog events;
+  FakeDevice device;
+  Events events;
   {
     SerialSession session(c, device, events.reporter());
     EXPECT_EQ(session.describe(), "port '" + link + "'");
@@ -769,8 +722,8 @@ TEST_F(Replay, LiveStatusCountsAndModemLinesNotAvailableOnAPty)
   EXPECT_EQ(s.count.at(CaptureKind::Configured), 2u);
   EXPECT_EQ(s.bytes_read, 3u);
   EXPECT_EQ(s.bytes_written, 6u);
-  Collecting replayed;
-  EventLog replay_events;
+  FakeDevice replayed;
+  Events replay_events;
   SerialSession replay(replayConfig(path_), replayed, replay_events.reporter());
   replay.start();
   ASSERT_TRUE(waitUntil([&] { return replay_events.count(SessionEvent::Finished) == 1; }, 5.0));
@@ -880,7 +833,7 @@ TEST_F(Replay, ASickStartUpAndItsScansReplayAsRecorded)
   live_config.capture = path_;
   live_config.validate();
   SickHost live;
-  EventLog live_events;
+  Events live_events;
   {
     SerialSession session(live_config, live, live_events.reporter());
     session.start();
@@ -916,7 +869,7 @@ TEST_F(Replay, ASickStartUpAndItsScansReplayAsRecorded)
   for (const double rate : { 0.0, 4.0 })
   {
     SickHost replayed;
-    EventLog events;
+    Events events;
     SerialSessionConfig c = replayConfig(path_);
     c.replay_rate = rate;
     SerialSession session(c, replayed, events.reporter());

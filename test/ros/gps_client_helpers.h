@@ -36,6 +36,29 @@ struct ClientFix
   double received = 0.0;  ///< s, ROS time when the test read it
 };
 
+/// What the client tests are told (their private parameters): the emulated line's symlink (~device), the
+/// vehicle's namespace (~ns), the line speed (~baud) and how many fixes to read (~fixes).
+struct ClientSetup
+{
+  std::string device, ns;
+  int baud = 38400;
+  int wanted = 25;
+};
+
+/// Reads the setup; false (with a failure naming it) if ~device or ~ns is missing.
+inline bool readClientSetup(ClientSetup& s)
+{
+  ros::NodeHandle pnh("~");
+  if (!pnh.getParam("device", s.device) || !pnh.getParam("ns", s.ns))
+  {
+    ADD_FAILURE() << "~device (the emulated line's symlink) and ~ns are required";
+    return false;
+  }
+  pnh.getParam("baud", s.baud);
+  pnh.getParam("fixes", s.wanted);
+  return true;
+}
+
 /// The vehicle under hil.launch in namespace ns: drives it on a circle (cmd at 10 Hz of wall time)
 /// and records its true pose.
 class DrivenVehicle
@@ -114,6 +137,15 @@ inline bool waitForPath(const std::string& path, double timeout_s)
 {
   struct stat st;
   return waitFor([&] { return ::stat(path.c_str(), &st) == 0; }, timeout_s);
+}
+
+/// The verdict of a client test: all but two of the wanted fixes within 3 m of the truth, on a vehicle
+/// that moved (so a stale or mistimed fix cannot pass).
+inline void expectFixesFollowTheVehicle(DrivenVehicle& vehicle, const std::vector<ClientFix>& fixes, int wanted,
+                                        const std::string& client)
+{
+  EXPECT_GE(vehicle.compare(fixes, 3.0, client), wanted - 2);
+  EXPECT_GT(vehicle.driven(), 3.0) << "the vehicle drove (so a stale or mistimed fix cannot pass)";
 }
 
 }  // namespace romeo_test

@@ -23,14 +23,11 @@ namespace
 
 TEST(MrptGpsClient, ReportsFixesWithin3mOfTheTruth)
 {
-  ros::NodeHandle pnh("~");
-  std::string device, ns;
-  int baud = 38400, wanted = 25;
-  ASSERT_TRUE(pnh.getParam("device", device)) << "~device: the emulated line's symlink";
-  ASSERT_TRUE(pnh.getParam("ns", ns));
-  pnh.getParam("baud", baud);
-  pnh.getParam("fixes", wanted);
-  romeo_test::DrivenVehicle vehicle(ns);
+  romeo_test::ClientSetup setup;
+  ASSERT_TRUE(romeo_test::readClientSetup(setup));
+  const std::string& device = setup.device;
+  const int baud = setup.baud, wanted = setup.wanted;
+  romeo_test::DrivenVehicle vehicle(setup.ns);
   ASSERT_TRUE(romeo_test::waitForPath(device, 30.0)) << device << " never appeared";
   ASSERT_TRUE(romeo_test::waitFor([&] { return vehicle.truth().size() > 10; }, 30.0)) << "no ground_truth";
 
@@ -71,8 +68,7 @@ TEST(MrptGpsClient, ReportsFixesWithin3mOfTheTruth)
       },
       40.0);
   ASSERT_GE(static_cast<int>(fixes.size()), wanted) << observations << " observations from CGPSInterface";
-  EXPECT_GE(vehicle.compare(fixes, 3.0, "MRPT CGPSInterface"), wanted - 2);
-  EXPECT_GT(vehicle.driven(), 3.0) << "the vehicle drove (so a stale or mistimed fix cannot pass)";
+  romeo_test::expectFixesFollowTheVehicle(vehicle, fixes, wanted, "MRPT CGPSInterface");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "romeo/core/fleet/scene_at.h"
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/common/sensor_seed.h"
+#include "romeo/ros/sim/sample_schedule.h"
 #include "romeo/ros/sim/truth_state.h"
 #include "romeo/ros/sim/world_params.h"
 
@@ -47,19 +48,8 @@ LaserSampler::LaserSampler(const LaserConfig& laser, std::uint64_t seed, std::sh
 
 bool LaserSampler::due(const TruthState& truth)
 {
-  due_.clear();
-  try
-  {
-    clock_.advance(truth.stamp, due_);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_WARN_THROTTLE(1.0, "[%s] %s: restarting the scan schedule", log_name_.c_str(), e.what());
-    clock_ = SampleClock(scanner_.config().rate_hz);
-    return false;
-  }
   // The scan is taken at the step that reaches its epoch.
-  return !due_.empty();
+  return advanceSchedule(clock_, scanner_.config().rate_hz, truth.stamp, due_, log_name_, "scan");
 }
 
 void LaserSampler::scan(const TruthState& truth, std::vector<float>& ranges)

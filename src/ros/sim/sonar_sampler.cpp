@@ -8,6 +8,7 @@
 #include "romeo/core/common/config_check.h"
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/common/sensor_seed.h"
+#include "romeo/ros/sim/sample_schedule.h"
 #include "romeo/ros/sim/truth_state.h"
 #include "romeo/ros/sim/world_params.h"
 
@@ -50,18 +51,7 @@ SonarSampler::SonarSampler(const SonarConfig& sonar, std::uint64_t seed, std::sh
 
 bool SonarSampler::due(const TruthState& truth)
 {
-  due_.clear();
-  try
-  {
-    clock_.advance(truth.stamp, due_);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_WARN_THROTTLE(1.0, "[%s] %s: restarting the ping schedule", log_name_.c_str(), e.what());
-    clock_ = SampleClock(ring_.config().rate_hz);
-    return false;
-  }
-  return !due_.empty();
+  return advanceSchedule(clock_, ring_.config().rate_hz, truth.stamp, due_, log_name_, "ping");
 }
 
 void SonarSampler::fire(const TruthState& truth, std::vector<float>& ranges)
