@@ -97,7 +97,7 @@ add_library(romeo_core
   src/core/devices/line_framing.cpp
   # device protocols: NMEA 0183 GPS
   src/core/devices/nmea/nmea_encode.cpp
-  src/core/devices/nmea/nmea_fields.cpp
+  src/core/devices/ascii_fields.cpp
   src/core/devices/nmea/nmea_fix.cpp
   src/core/devices/nmea/nmea_gps.cpp
   src/core/devices/nmea/nmea_parse.cpp

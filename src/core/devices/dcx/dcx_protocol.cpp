@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "romeo/core/devices/nmea/nmea_fields.h"
+#include "romeo/core/devices/ascii_fields.h"
 
 namespace romeo
 {
@@ -14,7 +14,7 @@ namespace
 bool readU32(const std::string& f, std::uint32_t& out)
 {
   std::int64_t v = 0;
-  if (f.empty() || f[0] == '-' || !nmea::parseInteger(f, v) || v > std::numeric_limits<std::uint32_t>::max())
+  if (f.empty() || f[0] == '-' || !ascii::parseInteger(f, v) || v > std::numeric_limits<std::uint32_t>::max())
     return false;
   out = static_cast<std::uint32_t>(v);
   return true;
@@ -22,7 +22,7 @@ bool readU32(const std::string& f, std::uint32_t& out)
 
 bool readDouble(const std::string& f, double& out)
 {
-  return nmea::parseDecimal(f, out);
+  return ascii::parseDecimal(f, out);
 }
 
 bool readStatus(const std::string& f, std::uint16_t& out)
@@ -63,7 +63,7 @@ DecodeStatus decodeFeedback(const std::vector<std::string>& f, Feedback& b)
   std::int64_t steer = 0;
   const bool ok = readU32(f[1], b.seq) && readDouble(f[2], b.time) && readDouble(f[3], b.speed) &&
                   readDouble(f[4], b.steering_angle) && readDouble(f[5], b.curvature) &&
-                  nmea::parseInteger(f[6], b.traction_count) && nmea::parseInteger(f[7], steer) &&
+                  ascii::parseInteger(f[6], b.traction_count) && ascii::parseInteger(f[7], steer) &&
                   steer >= std::numeric_limits<std::int32_t>::min() &&
                   steer <= std::numeric_limits<std::int32_t>::max() && readStatus(f[8], b.status);
   if (!ok)
@@ -78,7 +78,7 @@ std::string encodeSetpoint(const Setpoint& s)
   if (!printable(s.speed) || !printable(s.steering))
     return std::string();
   std::string body = "DCXSP," + std::to_string(s.seq) + "," + static_cast<char>(s.kind) + "," +
-                     nmea::formatFixed(s.speed, 3) + "," + nmea::formatFixed(s.steering, 5);
+                     ascii::formatFixed(s.speed, 3) + "," + ascii::formatFixed(s.steering, 5);
   return line_framing::frame(body);
 }
 
@@ -89,16 +89,16 @@ std::string encodeFeedback(const Feedback& b)
   std::string status;
   line_framing::appendHex(status, static_cast<std::uint8_t>(b.status >> 8));
   line_framing::appendHex(status, static_cast<std::uint8_t>(b.status & 0xFF));
-  std::string body = "DCXFB," + std::to_string(b.seq) + "," + nmea::formatFixed(b.time, 3) + "," +
-                     nmea::formatFixed(b.speed, 4) + "," + nmea::formatFixed(b.steering_angle, 5) + "," +
-                     nmea::formatFixed(b.curvature, 5) + "," + std::to_string(b.traction_count) + "," +
+  std::string body = "DCXFB," + std::to_string(b.seq) + "," + ascii::formatFixed(b.time, 3) + "," +
+                     ascii::formatFixed(b.speed, 4) + "," + ascii::formatFixed(b.steering_angle, 5) + "," +
+                     ascii::formatFixed(b.curvature, 5) + "," + std::to_string(b.traction_count) + "," +
                      std::to_string(b.steering_count) + "," + status;
   return line_framing::frame(body);
 }
 
 DecodeStatus decodeBody(const std::string& body, Message& out)
 {
-  const std::vector<std::string> f = nmea::splitFields(body);
+  const std::vector<std::string> f = ascii::splitFields(body);
   if (f[0] == "DCXSP")
   {
     Setpoint s;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "romeo/core/devices/nmea/nmea_fields.h"
+#include "romeo/core/devices/ascii_fields.h"
 
 namespace romeo
 {
@@ -32,7 +32,7 @@ std::string encodeLine(double value, bool valid)
     value = 0.0;
     valid = false;
   }
-  const std::string v = nmea::formatFixed(value, 6);
+  const std::string v = ascii::formatFixed(value, 6);
   std::string line;
   if (v.size() < 15)
     line.assign(15 - v.size(), ' ');
@@ -69,7 +69,7 @@ bool decodeLine(const std::string& line, Sample& sample)
   if (tokens.size() != 2 || (tokens[1] != "0" && tokens[1] != "1"))
     return false;
   double v = 0.0;
-  if (!nmea::parseDecimal(tokens[0], v))
+  if (!ascii::parseDecimal(tokens[0], v))
     return false;
   sample.value = v;
   sample.valid = (tokens[1] == "1");

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "romeo/core/common/config_check.h"
-#include "romeo/core/devices/nmea/nmea_fields.h"
+#include "romeo/core/devices/ascii_fields.h"
 
 namespace romeo
 {
@@ -56,7 +56,7 @@ std::string formatAngle(double deg, int deg_width, int minute_decimals, char pos
 
 std::string opt(const std::optional<double>& v, int decimals)
 {
-  return (v && std::isfinite(*v)) ? formatFixed(*v, decimals) : std::string();
+  return (v && std::isfinite(*v)) ? ascii::formatFixed(*v, decimals) : std::string();
 }
 
 bool has(const std::optional<double>& v)
@@ -67,7 +67,7 @@ bool has(const std::optional<double>& v)
 // Speeds are magnitudes on the wire (speed over ground), printed in the sentence's unit.
 std::string optSpeed(const std::optional<double>& v, double unit, int decimals)
 {
-  return has(v) ? formatFixed(std::fabs(*v) / unit, decimals) : std::string();
+  return has(v) ? ascii::formatFixed(std::fabs(*v) / unit, decimals) : std::string();
 }
 
 std::string optChar(char c)
@@ -164,7 +164,7 @@ std::string encodeRmc(const Rmc& r, const EncodeOptions& o)
   if (has(r.magnetic_variation))
   {
     // A variation that prints as zero gets E, so that decoding and re-encoding cannot flip it.
-    const std::string mv = formatFixed(std::fabs(*r.magnetic_variation), o.course_decimals);
+    const std::string mv = ascii::formatFixed(std::fabs(*r.magnetic_variation), o.course_decimals);
     const bool zero = mv.find_first_not_of("0.") == std::string::npos;
     b += mv + ((*r.magnetic_variation < 0.0 && !zero) ? ",W" : ",E");
   }

@@ -1,7 +1,7 @@
 #include "romeo/core/devices/nmea/nmea.h"
 
 #include "romeo/core/common/config_check.h"
-#include "romeo/core/devices/nmea/nmea_fields.h"
+#include "romeo/core/devices/ascii_fields.h"
 
 namespace romeo
 {
@@ -27,7 +27,7 @@ struct Tolerant
     double v = 0.0;
     if (f.empty())
       return;
-    if (parseDecimal(f, v) && (allow_negative || v >= 0.0))
+    if (ascii::parseDecimal(f, v) && (allow_negative || v >= 0.0))
       out = v;
     else
       ++dropped;
@@ -37,7 +37,7 @@ struct Tolerant
     std::int64_t v = 0;
     if (f.empty())
       return;
-    if (parseInteger(f, v) && v >= 0 && v <= max_value)
+    if (ascii::parseInteger(f, v) && v >= 0 && v <= max_value)
       out = static_cast<int>(v);
     else
       ++dropped;
@@ -66,10 +66,10 @@ bool readTime(const std::string& f, std::optional<double>& out)
     return false;
   int hh = 0, mm = 0;
   double ss = 0.0;
-  if (!parseFixedDigits(f.substr(0, 2), 2, hh) || !parseFixedDigits(f.substr(2, 2), 2, mm))
+  if (!ascii::parseFixedDigits(f.substr(0, 2), 2, hh) || !ascii::parseFixedDigits(f.substr(2, 2), 2, mm))
     return false;
   const std::string sec = f.substr(4);
-  if (sec[0] < '0' || sec[0] > '9' || sec[1] < '0' || sec[1] > '9' || !parseDecimal(sec, ss))
+  if (sec[0] < '0' || sec[0] > '9' || sec[1] < '0' || sec[1] > '9' || !ascii::parseDecimal(sec, ss))
     return false;
   if (hh > 23 || mm > 59 || ss >= 61.0)  // 60.x: leap second
     return false;
@@ -91,10 +91,10 @@ bool readAngle(const std::string& f, const std::string& hemi, std::size_t int_di
     return false;
   int deg = 0;
   double minutes = 0.0;
-  if (!parseFixedDigits(f.substr(0, int_digits - 2), int_digits - 2, deg))
+  if (!ascii::parseFixedDigits(f.substr(0, int_digits - 2), int_digits - 2, deg))
     return false;
   const std::string min = f.substr(int_digits - 2);
-  if (min[0] < '0' || min[0] > '9' || !parseDecimal(min, minutes) || minutes >= 60.0)
+  if (min[0] < '0' || min[0] > '9' || !ascii::parseDecimal(min, minutes) || minutes >= 60.0)
     return false;
   const double value = deg + minutes / 60.0;
   if (value > limit)
@@ -108,7 +108,7 @@ bool readDouble(const std::string& f, std::optional<double>& out, bool allow_neg
   if (f.empty())
     return true;
   double v = 0.0;
-  if (!parseDecimal(f, v) || (!allow_negative && v < 0.0))
+  if (!ascii::parseDecimal(f, v) || (!allow_negative && v < 0.0))
     return false;
   out = v;
   return true;
@@ -119,7 +119,7 @@ bool readInt(const std::string& f, int max_value, std::optional<int>& out)
   if (f.empty())
     return true;
   std::int64_t v = 0;
-  if (!parseInteger(f, v) || v < 0 || v > max_value)
+  if (!ascii::parseInteger(f, v) || v < 0 || v > max_value)
     return false;
   out = static_cast<int>(v);
   return true;
@@ -200,8 +200,8 @@ DecodeStatus decodeRmc(const Fields& f, Rmc& r, Tolerant& t)
   if (!f[9].empty())
   {
     int dd = 0, mm = 0, yy = 0;
-    if (f[9].size() == 6 && parseFixedDigits(f[9].substr(0, 2), 2, dd) && parseFixedDigits(f[9].substr(2, 2), 2, mm) &&
-        parseFixedDigits(f[9].substr(4, 2), 2, yy) && dd >= 1 && dd <= 31 && mm >= 1 && mm <= 12)
+    if (f[9].size() == 6 && ascii::parseFixedDigits(f[9].substr(0, 2), 2, dd) && ascii::parseFixedDigits(f[9].substr(2, 2), 2, mm) &&
+        ascii::parseFixedDigits(f[9].substr(4, 2), 2, yy) && dd >= 1 && dd <= 31 && mm >= 1 && mm <= 12)
       r.date = Date{ dd, mm, yy >= 80 ? 1900 + yy : 2000 + yy };
     else
       ++t.dropped;
@@ -210,7 +210,7 @@ DecodeStatus decodeRmc(const Fields& f, Rmc& r, Tolerant& t)
   if (!f[10].empty() || !f[11].empty())
   {
     double v = 0.0;
-    if (!f[10].empty() && parseDecimal(f[10], v) && v >= 0.0 && v <= 180.0 && (f[11] == "E" || f[11] == "W"))
+    if (!f[10].empty() && ascii::parseDecimal(f[10], v) && v >= 0.0 && v <= 180.0 && (f[11] == "E" || f[11] == "W"))
       r.magnetic_variation = (f[11] == "W") ? -v : v;
     else
       ++t.dropped;
@@ -294,7 +294,7 @@ void ParserConfig::validate() const
 
 DecodeStatus decodeBody(const std::string& body, const ParserConfig& config, Sentence& out, std::uint64_t* tolerated)
 {
-  const Fields f = splitFields(body);
+  const Fields f = ascii::splitFields(body);
   const std::string& address = f[0];
   if (address.empty())
     return DecodeStatus::BadAddress;

@@ -1,11 +1,11 @@
-#include "romeo/core/devices/nmea/nmea_fields.h"
+#include "romeo/core/devices/ascii_fields.h"
 
 #include <charconv>
 #include <cmath>
 
 namespace romeo
 {
-namespace nmea
+namespace ascii
 {
 
 std::vector<std::string> splitFields(const std::string& body)
@@ -100,5 +100,5 @@ std::string formatFixed(double value, int decimals)
   return s;
 }
 
-}  // namespace nmea
+}  // namespace ascii
 }  // namespace romeo

@@ -1,7 +1,7 @@
-// Strict, locale-independent field helpers for comma-separated ASCII sentences (NMEA and the DCX
-// line protocol): splitting, number syntax checks and fixed-point formatting.
-#ifndef ROMEO_CORE_DEVICES_NMEA_NMEA_FIELDS_H
-#define ROMEO_CORE_DEVICES_NMEA_NMEA_FIELDS_H
+// Strict, locale-independent field helpers for comma-separated ASCII lines (NMEA, the DCX line protocol,
+// the DSP-3000's output): splitting, number syntax checks and fixed-point formatting.
+#ifndef ROMEO_CORE_DEVICES_ASCII_FIELDS_H
+#define ROMEO_CORE_DEVICES_ASCII_FIELDS_H
 
 #include <cstdint>
 #include <string>
@@ -9,7 +9,7 @@
 
 namespace romeo
 {
-namespace nmea
+namespace ascii
 {
 
 /// Splits body at every ',' (empty fields kept: "a,,b" gives 3 fields).
@@ -29,7 +29,7 @@ bool parseFixedDigits(const std::string& text, std::size_t digits, int& value);
 /// value must be finite.
 std::string formatFixed(double value, int decimals);
 
-}  // namespace nmea
+}  // namespace ascii
 }  // namespace romeo
 
-#endif  // ROMEO_CORE_DEVICES_NMEA_NMEA_FIELDS_H
+#endif  // ROMEO_CORE_DEVICES_ASCII_FIELDS_H
