@@ -194,6 +194,10 @@ add_library(romeo_ros
 target_include_directories(romeo_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(romeo_ros PUBLIC romeo_core ${catkin_LIBRARIES})
 target_compile_options(romeo_ros PRIVATE ${ROMEO_WARNINGS})
+# Built in batches of files (a unity build): each file parses roscpp's headers, which cost more than the
+# file itself; batches of 8 halve the library's build time. A file's file-local names must stay unique
+# within the library (the build fails, naming both, if they do not).
+set_target_properties(romeo_ros PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 add_dependencies(romeo_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 
 # --- nodelets: a few lines each on top of romeo_ros ---
@@ -229,6 +233,8 @@ add_library(romeo_nodelets
   src/nodelets/display/world_markers_nodelet.cpp)
 target_link_libraries(romeo_nodelets romeo_ros)
 target_compile_options(romeo_nodelets PRIVATE ${ROMEO_WARNINGS})
+# A few lines each over the same heavy headers: two batches build in a sixth of the time.
+set_target_properties(romeo_nodelets PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
 
 # --- executables ---
 add_executable(ham_simulator src/ham_simulator.cpp)

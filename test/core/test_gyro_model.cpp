@@ -15,10 +15,9 @@ namespace romeo
 namespace
 {
 
-const double kPi = std::acos(-1.0);
-const double kRadPerSecToDegPerHour = 180.0 / kPi * 3600.0;
+const double kRadPerSecToDegPerHour = 180.0 / M_PI * 3600.0;
 
-GyroConfig noiseOff()
+GyroConfig gyroNoiseOff()
 {
   GyroConfig c;
   c.arw_deg_rt_h = 0.0;
@@ -56,9 +55,9 @@ TEST_P(GyroRate, AllanDeviationAtOneSecondIsTheArw)
   const std::vector<double> y = stationary(c, 3600.0);
   const double adev = overlappingAllanDeviation(y, 1.0 / c.rate_hz, 1.0);
   const double arw = degPerRootHourToRadPerRootSec(c.arw_deg_rt_h);
-  std::cout << "[gyro] " << c.rate_hz << " Hz, N = " << y.size() << ": ADEV(1 s) " << adev * 180.0 / kPi * 60.0
+  std::cout << "[gyro] " << c.rate_hz << " Hz, N = " << y.size() << ": ADEV(1 s) " << adev * 180.0 / M_PI * 60.0
             << " deg/sqrt(h) (configured ARW " << c.arw_deg_rt_h << ", " << 100.0 * (adev / arw - 1.0) << " %)\n";
-  RecordProperty("adev_1s_deg_rt_h", std::to_string(adev * 180.0 / kPi * 60.0));
+  RecordProperty("adev_1s_deg_rt_h", std::to_string(adev * 180.0 / M_PI * 60.0));
   EXPECT_NEAR(adev / arw, 1.0, 0.10);
 }
 
@@ -134,7 +133,7 @@ TEST(GyroModel, WhiteNoiseSwitchLeavesTheBiasSequenceAlone)
 
 TEST(GyroModel, ScaleFactorAndSaturationAreExact)
 {
-  GyroModel m(noiseOff());
+  GyroModel m(gyroNoiseOff());
   double t = 0.0;
   auto at = [&](double rate) {
     t += 0.02;
@@ -145,7 +144,7 @@ TEST(GyroModel, ScaleFactorAndSaturationAreExact)
   at(0.0);
   EXPECT_EQ(at(1.0).rate_z, 1.0 * (1.0 + 500e-6));
   EXPECT_EQ(at(-2.0).rate_z, -2.0 * (1.0 + 500e-6));
-  const double range = 375.0 * kPi / 180.0;
+  const double range = 375.0 * M_PI / 180.0;
   EXPECT_NEAR(m.range(), range, 1e-15);
   const GyroSample below = at(6.5);
   EXPECT_FALSE(below.saturated);
@@ -160,14 +159,14 @@ TEST(GyroModel, ScaleFactorAndSaturationAreExact)
 
 TEST(GyroModel, EarthRateAndFixedTurnOnBias)
 {
-  GyroConfig c = noiseOff();
+  GyroConfig c = gyroNoiseOff();
   c.earth_rate = true;
   c.latitude_deg = 37.4;
   GyroModel earth(c);
   EXPECT_NEAR(earth.earthRate() * kRadPerSecToDegPerHour, 9.13, 0.01);
   EXPECT_EQ(earth.update(0.0, 0.0).at(0).rate_z, earth.earthRate());
 
-  GyroConfig t = noiseOff();
+  GyroConfig t = gyroNoiseOff();
   t.turn_on_bias_deg_h = 15.0;
   GyroModel turn(t);
   EXPECT_NEAR(turn.update(0.0, 0.0).at(0).rate_z * kRadPerSecToDegPerHour, 15.0, 1e-9);
@@ -192,7 +191,7 @@ TEST(GyroModel, SamplesFollowTheStampsAndInterpolateTheTruth)
 {
   for (double rate : { 50.0, 100.0 })
   {
-    GyroConfig c = noiseOff();
+    GyroConfig c = gyroNoiseOff();
     c.rate_hz = rate;
     GyroModel m(c);
     std::vector<GyroSample> all;
@@ -209,7 +208,7 @@ TEST(GyroModel, SamplesFollowTheStampsAndInterpolateTheTruth)
   GyroConfig d;
   d.rate_hz = 100.0;
   const GyroModel m(d);
-  EXPECT_NEAR(m.whiteSigma() * 180.0 / kPi, 0.0111, 1e-4);  // docs/reference.md: 0.0111 °/s per sample at 100 Hz
+  EXPECT_NEAR(m.whiteSigma() * 180.0 / M_PI, 0.0111, 1e-4);  // docs/reference.md: 0.0111 °/s per sample at 100 Hz
   EXPECT_DOUBLE_EQ(m.variance(), m.whiteSigma() * m.whiteSigma() + m.biasSigma() * m.biasSigma());
   EXPECT_NEAR(m.biasSigma() * kRadPerSecToDegPerHour, 1.0 / GyroModel::kGmAllanPeak, 1e-9);
   GyroModel back(d);

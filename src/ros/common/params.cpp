@@ -171,6 +171,15 @@ bool ParamBatch::lookup(const std::string& key, XmlRpcValue& value)
   return true;
 }
 
+double xmlRpcNumber(XmlRpc::XmlRpcValue& v, const std::string& name)
+{
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
+    return static_cast<int>(v);
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
+    return static_cast<double>(v);
+  throw ConfigError(name, "must be a number");
+}
+
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value)
 {
   readTyped(nh, name, value, "double");

@@ -10,13 +10,6 @@
 
 namespace romeo
 {
-namespace
-{
-// "%15.6f%4d\r\n": the device's line, for the wire time behind the arrival stamp.
-constexpr std::size_t kLineBytes = 21;
-constexpr double kDegToRad = M_PI / 180.0;
-}  // namespace
-
 Dsp3000DriverConfig readDsp3000DriverConfig(const ros::NodeHandle& pnh)
 {
   Dsp3000DriverConfig c;
@@ -69,7 +62,7 @@ void Dsp3000Driver::publish(const dsp3000::Sample& s, double stamp, double now)
   }
   GyroSample g;
   g.stamp = stamp;
-  g.rate_z = s.value * kDegToRad;
+  g.rate_z = s.value * M_PI / 180.0;
   g.variance = config_.variance;
   g.saturated = std::fabs(s.value) >= config_.range_dps;
   if (g.saturated && saturation_log_.ready(now))
@@ -94,7 +87,7 @@ void Dsp3000Driver::receive(const char* data, std::size_t size)
   }
   forEachPiece(data, size, '\n', now, config_.serial.baud, [&](const char* d, std::size_t n, double end_time) {
     // The sample is as old as the line: its first byte left when the gyro output it.
-    const double stamp = end_time - lineTime(kLineBytes, config_.serial.baud);
+    const double stamp = end_time - lineTime(dsp3000::kLineBytes, config_.serial.baud);
     for (const dsp3000::Sample& s : parser_.feed(d, n))
       publish(s, stamp, now);
   });

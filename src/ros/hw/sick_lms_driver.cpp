@@ -8,10 +8,6 @@
 
 namespace romeo
 {
-namespace
-{
-constexpr double kDegToRad = M_PI / 180.0;
-}  // namespace
 
 SickLmsDriverConfig readSickLmsDriverConfig(const ros::NodeHandle& pnh)
 {
@@ -43,9 +39,9 @@ LaserPublisherConfig sickPublisherConfig(const SickLmsSetup& s, double range_min
   LaserPublisherConfig c;
   c.frame_id = frame_id;
   // Values run counter-clockwise from the sensor's right, so angle_min is -angle/2.
-  c.angle_min = -0.5 * s.angle_deg * kDegToRad;
-  c.angle_max = 0.5 * s.angle_deg * kDegToRad;
-  c.angle_increment = static_cast<int>(s.resolution) / 100.0 * kDegToRad;
+  c.angle_min = -0.5 * s.angle_deg * M_PI / 180.0;
+  c.angle_max = 0.5 * s.angle_deg * M_PI / 180.0;
+  c.angle_increment = static_cast<int>(s.resolution) / 100.0 * M_PI / 180.0;
   c.time_increment = lmsBeamTime(c.angle_increment);
   c.scan_time = sick_lms::scanPeriod(static_cast<std::size_t>(sick_lms::valueCount(s.angle_deg, s.resolution)), s.baud);
   c.range_min = range_min;

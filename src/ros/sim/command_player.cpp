@@ -6,17 +6,6 @@
 
 namespace romeo
 {
-namespace
-{
-double number(XmlRpc::XmlRpcValue& v, const std::string& name)
-{
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt)
-    return static_cast<int>(v);
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble)
-    return static_cast<double>(v);
-  throw ConfigError(name, "must be a number");
-}
-}  // namespace
 
 CommandScriptConfig readCommandScriptConfig(const ros::NodeHandle& pnh)
 {
@@ -32,8 +21,8 @@ CommandScriptConfig readCommandScriptConfig(const ros::NodeHandle& pnh)
       if (list[i].getType() != XmlRpc::XmlRpcValue::TypeArray || list[i].size() != 3)
         throw ConfigError(name, "must be [t, speed, curvature]");
       c.commands.push_back(
-          ScriptedCommand{ number(list[i][0], name + ".t"), number(list[i][1], name + ".speed"),
-                           number(list[i][2], name + ".curvature") });
+          ScriptedCommand{ xmlRpcNumber(list[i][0], name + ".t"), xmlRpcNumber(list[i][1], name + ".speed"),
+                           xmlRpcNumber(list[i][2], name + ".curvature") });
     }
   }
   readParam(pnh, "rate", c.rate_hz);

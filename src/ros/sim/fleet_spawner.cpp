@@ -11,14 +11,6 @@ namespace
 {
 using XmlRpc::XmlRpcValue;
 
-double number(XmlRpcValue& v, const std::string& name)
-{
-  if (v.getType() == XmlRpcValue::TypeInt)
-    return static_cast<int>(v);
-  if (v.getType() == XmlRpcValue::TypeDouble)
-    return static_cast<double>(v);
-  throw ConfigError(name, "must be a number");
-}
 
 bool isStruct(const XmlRpcValue& v)
 {
@@ -63,9 +55,9 @@ std::vector<FleetEntry> parseFleet(XmlRpcValue vehicles, XmlRpcValue defaults)
       throw ConfigError(name + ".id", "is required and must be an integer");
     FleetEntry e;
     e.vehicle.id = static_cast<int>(v["id"]);
-    e.vehicle.x = v.hasMember("x") ? number(v["x"], name + ".x") : 0.0;
-    e.vehicle.y = v.hasMember("y") ? number(v["y"], name + ".y") : 0.0;
-    e.vehicle.orientation_deg = v.hasMember("orientation") ? number(v["orientation"], name + ".orientation") : 0.0;
+    e.vehicle.x = v.hasMember("x") ? xmlRpcNumber(v["x"], name + ".x") : 0.0;
+    e.vehicle.y = v.hasMember("y") ? xmlRpcNumber(v["y"], name + ".y") : 0.0;
+    e.vehicle.orientation_deg = v.hasMember("orientation") ? xmlRpcNumber(v["orientation"], name + ".orientation") : 0.0;
     if (v.hasMember("commands"))
     {
       e.commands = v["commands"];

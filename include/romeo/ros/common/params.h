@@ -9,6 +9,7 @@
 
 #include <ros/names.h>
 #include <ros/node_handle.h>
+#include <xmlrpcpp/XmlRpcValue.h>
 
 namespace romeo
 {
@@ -45,6 +46,9 @@ private:
 
 /// Reads `name` from nh into value (left untouched when absent); throws ConfigError on a wrong type.
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value);
+/// An int or a double of a parameter read whole (a list or struct of the fleet file, a script): the
+/// value; throws ConfigError(name, "must be a number") for any other type.
+double xmlRpcNumber(XmlRpc::XmlRpcValue& value, const std::string& name);
 void readParam(const ros::NodeHandle& nh, const std::string& name, int& value);
 void readParam(const ros::NodeHandle& nh, const std::string& name, bool& value);
 void readParam(const ros::NodeHandle& nh, const std::string& name, std::string& value);

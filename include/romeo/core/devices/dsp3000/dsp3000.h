@@ -21,6 +21,9 @@ namespace romeo
 namespace dsp3000
 {
 
+/// Bytes of one output line, "%15.6f%4d\r\n" (for the wire time behind an arrival stamp).
+constexpr std::size_t kLineBytes = 21;
+
 /// What the value of a line means.
 enum class Mode
 {
