@@ -16,7 +16,9 @@ subscribed to /diagnostics (every component then fills and publishes its statuse
 statuses received per wall second are printed). --managers 1,2,4: the fleet split over K managers (processes
 here, in one lockstep: docs/fleets.md), vehicles dealt round-robin; the wall time per physics step is
 printed, from which the lockstep's cost per step follows (K managers against one, same fleet). Consumers
-none or external only with K > 1. Not a test: it prints figures.
+none or external only with K > 1. --identity K: instead of figures, checks that four scripted vehicles
+publish the same bytes on every topic in one manager and split over K managers (test_determinism's
+comparison, ROMEO_SPLIT_MANAGERS=K). Not a test: it prints figures.
 Run it through scripts/scale_benchmark."""
 import argparse
 import math
@@ -393,6 +395,33 @@ def fmt(res, n, mode):
             + (f" {res['statuses']:>10.0f}" if "statuses" in res else "")), want_msgs, want_ranges
 
 
+def identity(k):
+    """test_determinism's comparison of a fleet in one manager with it split over k managers."""
+    ws = os.path.join(ROOT, ".ws")
+    subprocess.run(["cmake", "--build", os.path.join(ws, "build"), "--target", "test_determinism"], check=True,
+                   stdout=subprocess.DEVNULL)
+    port = 11599
+    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}", ROMEO_SPLIT_MANAGERS=str(k),
+               ROS_LOG_DIR=os.path.join(ws, "log"))
+    core = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        import rosgraph
+        deadline = time.time() + 30.0
+        while not rosgraph.is_master_online(env["ROS_MASTER_URI"]) and time.time() < deadline:
+            time.sleep(0.2)
+        r = subprocess.run([os.path.join(ws, "devel", "lib", "romeo", "test_determinism")], env=env,
+                           capture_output=True, text=True)
+        for line in r.stdout.splitlines():
+            if "split over" in line or "FAILED" in line or "OK ]" in line or "Failure" in line:
+                print(line.strip())
+        print(f"identity over {k} managers: {'the same bytes' if r.returncode == 0 else 'DIFFERENT (see above)'}")
+        return r.returncode
+    finally:
+        os.killpg(core.pid, signal.SIGINT)
+        core.wait(30)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sizes", default="1,10,100", help="fleet sizes, comma-separated")
@@ -407,10 +436,16 @@ def main():
                    "the CPU goes, per component (scripts/profile_split.py)")
     p.add_argument("--profile-hz", type=int, default=499, help="perf sampling rate")
     p.add_argument("--managers", default="1", help="managers the fleet is split over, comma-separated (e.g. 1,2,4)")
+    p.add_argument("--identity", type=int, metavar="K", help="check four vehicles publish the same bytes in one "
+                   "manager and over K managers (K > 2), instead of measuring")
     p.add_argument("--diagnostics", default="idle", choices=("off", "idle", "listened"),
                    help="off: diagnostic_period 0; idle: the default, nobody listens; listened: this script "
                         "subscribes to /diagnostics")
     args = p.parse_args()
+    if args.identity:
+        if args.identity < 3:
+            p.error("--identity K: K > 2 (the suite checks two managers)")
+        sys.exit(identity(args.identity))
     sizes = [int(s) for s in args.sizes.split(",")]
     modes = args.consumers.split(",")
     for m in modes:

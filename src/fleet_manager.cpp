@@ -126,6 +126,13 @@ int main(int argc, char** argv)
   // The manager hosted here: its nodelets look the same context up (ros/common/manager_context.h).
   romeo::StepBarrier& barrier = romeo::managerContext().barrier;
   barrier.setHelper([&host] { return host.pool().helpOnce(); });
+  // With simulated time this manager's clock (loaded last) drives the vehicles from its first tick. Said
+  // before any vehicle exists: in a fleet split over managers /clock comes from another process, and a
+  // vehicle that saw it before this manager's clock was in would step on its own timer.
+  bool sim_time = false;
+  ros::param::get("/use_sim_time", sim_time);
+  if (sim_time)
+    barrier.claim();
   const nodelet::M_string remap;
   const nodelet::V_string no_argv;
   std::vector<pid_t> children;
@@ -178,8 +185,6 @@ int main(int argc, char** argv)
     ros::param::set("/world_markers/world", options.world);
     loaded += host.load("/world_markers", "romeo/WorldMarkers", remap, no_argv) ? 1 : 0;
   }
-  bool sim_time = false;
-  ros::param::get("/use_sim_time", sim_time);
   if (sim_time)
     loaded += host.load(ros::this_node::getName() + "/sim_clock", "romeo/SimClock", remap, no_argv) ? 1 : 0;
   std::string split;

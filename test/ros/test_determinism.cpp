@@ -6,8 +6,13 @@
 // /diagnostics (wall-time health reports, filled only while someone listens): the streams must not care.
 // And the same fleet split over two managers (fleet_two_hosts.launch on this machine, one vehicle each,
 // in one lockstep) publishes the same bytes as in one manager: each vehicle's laser and sonars see the
-// other, which lives in the other manager.
+// other, which lives in the other manager. With ROMEO_SPLIT_MANAGERS=K (K > 2; scripts/scale_benchmark
+// --identity K), only the check for K managers runs: four vehicles, in one manager and split over K.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -67,12 +72,24 @@ const std::vector<std::string>& perRobotTopics()
                                                    "sonar/6",      "sonar/7" };
   return topics;
 }
-const char* const kRobots[] = { "/romeo31/", "/romeo32/" };
+/// ROMEO_SPLIT_MANAGERS, or 0.
+int splitManagers()
+{
+  const char* k = std::getenv("ROMEO_SPLIT_MANAGERS");
+  return k ? std::atoi(k) : 0;
+}
+/// The scenario's vehicles: two, or four for the K-manager check.
+std::vector<std::string> robots()
+{
+  if (splitManagers() > 2)
+    return { "/romeo31/", "/romeo32/", "/romeo33/", "/romeo34/" };
+  return { "/romeo31/", "/romeo32/" };
+}
 
 std::vector<std::string> everyTopic()
 {
   std::vector<std::string> topics;
-  for (const char* r : kRobots)
+  for (const std::string& r : robots())
     for (const std::string& t : perRobotTopics())
       topics.push_back(r + t);
   return topics;
@@ -85,20 +102,48 @@ struct Plan
   bool tf = true;
   double subscribe_at = 0.0;        // s of simulated time; 0: before time starts (and wait for every connection)
   bool diagnostics = false;         // also subscribe to /diagnostics
-  bool split = false;               // the fleet over two managers (fleet_two_hosts.launch), 31 and 32 apart
+  bool split = false;               // the fleet over two managers (fleet_two_hosts.launch), 31 and 32 apart,
+                                    // or over splitManagers() managers (a launch file of fleet.launch each)
 };
 
 /// *statuses counts the diagnostic statuses that arrived (Plan::diagnostics).
 Streams record(const Plan& plan, std::size_t* statuses = nullptr)
 {
   Streams streams;
-  const std::string fleet = std::string(ROMEO_TEST_DATA) + "/fleet/determinism.yaml";
+  const int k = splitManagers();
+  const std::string fleet = std::string(ROMEO_TEST_DATA) + (k > 2 ? "/fleet/determinism4.yaml" : "/fleet/determinism.yaml");
+  const std::vector<std::string> common = { "use_sim_time:=true", "real_time_factor:=2", "autostart:=false",
+                                            "world_markers:=false", "seed:=7", "clock_period:=0.01" };
   std::vector<std::string> cmd = { "roslaunch", "romeo", plan.split ? "fleet_two_hosts.launch" : "fleet.launch",
-                                   "fleet:=" + fleet, "use_sim_time:=true", "real_time_factor:=2", "autostart:=false",
-                                   "world_markers:=false", "seed:=7", "clock_period:=0.01" };
-  if (plan.split)
+                                   "fleet:=" + fleet };
+  cmd.insert(cmd.end(), common.begin(), common.end());
+  std::string clock_manager = plan.split ? "/fleet_manager_a" : "/fleet_manager";
+  if (plan.split && k > 2)
+  {
+    // K managers, one vehicle each, the first loading the fleet's parameters and running the clock.
+    const std::string path = "/tmp/romeo_determinism_split_" + std::to_string(getpid()) + ".launch";
+    std::string managers, xml = "<launch>\n";
+    for (int i = 0; i < k; ++i)
+      managers += (i ? ", /fleet_manager_" : "/fleet_manager_") + std::to_string(i);
+    for (int i = 0; i < k; ++i)
+    {
+      xml += "  <include file=\"$(find romeo)/launch/fleet.launch\">\n";
+      auto arg = [&xml](const std::string& n, const std::string& v) { xml += "    <arg name=\"" + n + "\" value=\"" + v + "\"/>\n"; };
+      arg("fleet", fleet);
+      arg("manager", "fleet_manager_" + std::to_string(i));
+      arg("ids", "[" + std::to_string(31 + i) + "]");
+      arg("managers", "[" + managers + "]");
+      arg("params", i == 0 ? "true" : "false");
+      for (const std::string& c : common)
+        arg(c.substr(0, c.find(":=")), c.substr(c.find(":=") + 2));
+      xml += "  </include>\n";
+    }
+    std::ofstream(path) << xml << "</launch>\n";
+    cmd = { "roslaunch", path };
+    clock_manager = "/fleet_manager_0";
+  }
+  else if (plan.split)
     cmd.insert(cmd.end(), { "ids_a:=[31]", "ids_b:=[32]" });
-  const std::string clock_manager = plan.split ? "/fleet_manager_a" : "/fleet_manager";
   const romeo_test::Child launch = romeo_test::spawnInGroup(cmd, "/tmp/romeo_determinism.out");
   ros::NodeHandle nh;
   const std::vector<std::string> all = everyTopic();
@@ -180,7 +225,7 @@ Streams record(const Plan& plan, std::size_t* statuses = nullptr)
               int n = 0;
               for (const auto& kv : streams)
                 n += kv.first.rfind("/tf_static|", 0) == 0 && kv.first.find("/chassis_link") != std::string::npos;
-              return n == 2;
+              return n == static_cast<int>(robots().size());
             },
             30.0);
         EXPECT_TRUE(statics);
@@ -397,11 +442,28 @@ TEST(Determinism, AFleetSplitOverTwoManagersPublishesTheSameStreams)
   RecordProperty("split_streams", static_cast<int>(streams));
   RecordProperty("split_messages_compared", static_cast<int>(compared));
 }
+// ROMEO_SPLIT_MANAGERS=K (K > 2) only: four vehicles in one manager and over K managers, the same bytes.
+TEST(Determinism, AFleetSplitOverKManagersPublishesTheSameStreams)
+{
+  const int k = splitManagers();
+  ASSERT_GT(k, 2);
+  Plan plan{ everyTopic(), true, 0.0 };
+  plan.split = true;
+  const Streams split = withoutPublishers(record(plan));
+  const Streams one = withoutPublishers(record(Plan{ everyTopic(), true, 0.0 }));
+  ASSERT_FALSE(one.empty());
+  std::size_t streams = 0, compared = 0;
+  expectSameStreams(one, split, &compared, &streams);
+  EXPECT_GT(compared, 10000u);
+  std::printf("  split over %d managers: compared %zu streams, %zu messages byte for byte\n", k, streams, compared);
+}
 }  // namespace
 
 int main(int argc, char** argv)
 {
   testing::InitGoogleTest(&argc, argv);
+  // The K-manager check is the benchmark's (scripts/scale_benchmark --identity K), the others the suite's.
+  ::testing::GTEST_FLAG(filter) = splitManagers() > 2 ? "*SplitOverKManagers*" : "-*SplitOverKManagers*";
   ros::init(argc, argv, "test_determinism");
   return RUN_ALL_TESTS();
 }
