@@ -63,6 +63,9 @@ catkin_run_tests_target(lint tree lint-tree.xml
 catkin_add_gtest(romeo_serial_tests
   test/core/test_emulated_port.cpp
   test/core/test_line_capture.cpp
+  test/core/test_replay_line.cpp
+  test/core/test_replay_session.cpp
+  test/core/test_replay_sick.cpp
   test/core/test_line_timing.cpp
   test/core/test_paced_writer.cpp)
 target_link_libraries(romeo_serial_tests romeo_core gtest_main)
