@@ -36,7 +36,12 @@ using romeo_test::waitUntil;
 namespace
 {
 
-TEST_F(Replay, ASessionReplaysEverySessionThenFinishes)
+// A suite of its own: gtest wants one fixture class per suite, and this file is another unit than Replay's.
+class ReplaySession : public Replay
+{
+};
+
+TEST_F(ReplaySession, ASessionReplaysEverySessionThenFinishes)
 {
   write({ { 0, CaptureKind::Opened, opened(38400) },
           { 1 * kMs, CaptureKind::Written, "RRR" },
@@ -75,7 +80,7 @@ TEST_F(Replay, ASessionReplaysEverySessionThenFinishes)
   EXPECT_FALSE(session.modemLines());
 }
 
-TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
+TEST_F(ReplaySession, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
 {
   write({ { 0, CaptureKind::Opened, opened(38400) },
           { 1 * kMs, CaptureKind::Written, "RRR" },
@@ -140,7 +145,7 @@ TEST_F(Replay, WaitingForSubscribersHoldsTheReplayUntilTheGateOpens)
   }
 }
 
-TEST_F(Replay, ABadReplayFileStopsTheSessionBeforeItStarts)
+TEST_F(ReplaySession, ABadReplayFileStopsTheSessionBeforeItStarts)
 {
   spit(path_, std::string("\x89RLC\r\n\x1a\n\x01\x00\x00\x00", 12) + "12345");
   FakeDevice device;
@@ -164,7 +169,7 @@ TEST_F(Replay, ABadReplayFileStopsTheSessionBeforeItStarts)
   EXPECT_THROW(c.validate(), std::invalid_argument);
 }
 
-TEST_F(Replay, LiveStatusCountsAndModemLinesNotAvailableOnAPty)
+TEST_F(ReplaySession, LiveStatusCountsAndModemLinesNotAvailableOnAPty)
 {
   const std::string link = tmpPath("status_link");
   EmulatedPortConfig pc;

@@ -37,6 +37,11 @@ using romeo_test::waitUntil;
 namespace
 {
 
+// A suite of its own: gtest wants one fixture class per suite, and this file is another unit than Replay's.
+class ReplaySick : public Replay
+{
+};
+
 // --- a whole SICK start-up and its scans, recorded and replayed ---
 
 /// The LMS on an emulated line, as the emulator nodelet runs it (answers, then scans on request).
@@ -127,7 +132,7 @@ struct SickHost : SerialDevice
   std::vector<sick_lms::Bytes> scans;
 };
 
-TEST_F(Replay, ASickStartUpAndItsScansReplayAsRecorded)
+TEST_F(ReplaySick, ASickStartUpAndItsScansReplayAsRecorded)
 {
   const std::string link = tmpPath("sick_link");
   SickOnALine sensor(link);

@@ -15,7 +15,9 @@ constexpr double kCell = 16.0;         // m, grid cell of a snapshot
 
 std::int64_t cellKey(std::int64_t ix, std::int64_t iy)
 {
-  return (ix << 32) ^ (iy & 0xffffffffLL);
+  // In unsigned arithmetic: shifting a negative index is undefined (C++17); the bits are the same.
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(ix) << 32) ^
+                                   (static_cast<std::uint64_t>(iy) & 0xffffffffULL));
 }
 
 std::int64_t cellOf(double v)
