@@ -204,7 +204,16 @@ TEST_F(HilReplay, CapturedLinesReplayToTheSameMessages)
     m.curvature = 0.2;
     cmd.publish(m);
   });
-  ASSERT_TRUE(waitFor([&] { return live["scan"].msgs.size() >= 25; }, 40.0));
+  // Until every topic has enough of the second session to compare: each driver reconnects on its own
+  // back-off after the replug, so the GPS (5 Hz) may start a second or two after the laser.
+  ASSERT_TRUE(waitFor(
+      [&] {
+        for (const auto& st : live.streams)
+          if (st->msgs.size() < 20)
+            return false;
+        return live["scan"].msgs.size() >= 25;
+      },
+      60.0));
   drive.stop();
   // Every line unplugged: the captures end with the loss, the live topics fall silent.
   for (const std::string d : kDevices)
