@@ -1,4 +1,5 @@
-// /diagnostics as a test sees it: the latest status of every name, and when each arrived.
+// /diagnostics as a test sees it: the latest status of every name, and when each arrived (a task's
+// "Node starting up" placeholder left out).
 #ifndef ROMEO_TEST_ROS_DIAGNOSTIC_BOARD_H
 #define ROMEO_TEST_ROS_DIAGNOSTIC_BOARD_H
 
@@ -22,6 +23,8 @@ public:
                                                             const double now = ros::WallTime::now().toSec();
                                                             for (const auto& s : m->status)
                                                             {
+                                                              if (placeholder(s))
+                                                                continue;
                                                               latest_[s.name] = s;
                                                               arrivals_[s.name].push_back(now);
                                                             }
@@ -79,6 +82,13 @@ public:
   }
 
 private:
+  /// diagnostic_updater's first status of a task, before the task has run: OK, "Node starting up", no
+  /// hardware id and no values. Taken as the task's report it would pass a wait for OK.
+  static bool placeholder(const diagnostic_msgs::DiagnosticStatus& s)
+  {
+    return s.message == "Node starting up" && s.values.empty();
+  }
+
   ros::Subscriber sub_;
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> latest_;
   std::map<std::string, std::vector<double>> arrivals_;

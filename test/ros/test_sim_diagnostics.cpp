@@ -35,10 +35,14 @@ TEST_F(SimDiagnostics, RatesWatchdogAndRealTimeFactor)
   const std::string gps = kNs + "/gps_simulator: gps/fix rate", gyro = kNs + "/gyro_simulator: gyro rate";
   const std::string scan = kNs + "/laser: scan rate", motion = kNs + "/motion: simulation";
   const std::string odom = kNs + "/odometry: odom rate", heading = kNs + "/odometry: odometry";
+  // A status with its fields, not diagnostic_updater's first "Node starting up" (OK, and nothing else).
+  auto reported = [&](const std::string& name) {
+    return board_.is(name, Level::OK) && !board_.get(name).hardware_id.empty() && !board_.get(name).values.empty();
+  };
   ASSERT_TRUE(waitFor(
       [&] {
-        return board_.is(gps, Level::OK) && board_.is(gyro, Level::OK) && board_.is(odom, Level::OK) &&
-               board_.is(heading, Level::OK) && board_.has(scan) && board_.has(motion);
+        return reported(gps) && reported(gyro) && reported(odom) && reported(heading) && board_.has(scan) &&
+               board_.has(motion);
       },
       40.0))
       << board_.dump(kNs);
@@ -84,8 +88,12 @@ TEST_F(SimDiagnostics, RatesWatchdogAndRealTimeFactor)
     m.speed = 1.0;
     cmd.publish(m);
   });
-  EXPECT_TRUE(waitFor([&] { return board_.is(motion, Level::OK, "watchdog released"); }, 10.0)) << board_.dump(kNs);
-  EXPECT_GT(std::stod(board_.value(motion, "speed (m/s)")), 0.1);
+  auto speed = [&] {
+    const std::string v = board_.value(motion, "speed (m/s)");
+    return v.empty() ? -1.0 : std::stod(v);
+  };
+  EXPECT_TRUE(waitFor([&] { return board_.is(motion, Level::OK, "watchdog released") && speed() > 0.1; }, 10.0))
+      << board_.dump(kNs);
   drive.stop();
   EXPECT_TRUE(waitFor([&] { return board_.is(motion, Level::OK, "watchdog holding"); }, 10.0)) << board_.dump(kNs);
 
