@@ -33,8 +33,8 @@ import time
 
 import yaml
 
-CLK_TCK = os.sysconf("SC_CLK_TCK")
-PAGE = os.sysconf("SC_PAGE_SIZE")
+from proc_stats import cpu_of, demand, descendants, named, proc_table, settle, tree_usage
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODES = ("none", "manager", "external")
 
@@ -68,62 +68,6 @@ def fleet_yaml(n, path):
             f"[[0.5, 1.5, {turn}], [20.0, 2.0, {-turn}], [40.0, 1.5, {turn}], [100000.0, 0.0, 0.0]]}}")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
-
-
-def proc_table():
-    """pid -> (ppid, cpu seconds, resident bytes) for every process."""
-    stats = {}
-    for pid in os.listdir("/proc"):
-        if not pid.isdigit():
-            continue
-        try:
-            with open(f"/proc/{pid}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            # After "(comm)": state, ppid, ..., utime (14th field of stat), stime, ..., rss (24th).
-            stats[int(pid)] = (int(fields[1]), (int(fields[11]) + int(fields[12])) / CLK_TCK, int(fields[21]) * PAGE)
-        except (OSError, IndexError, ValueError):
-            continue
-    return stats
-
-
-def demand(pids):
-    """Seconds the threads of these processes ran or waited to run (/proc/<pid>/task/*/schedstat): on a
-    machine busy with other work, the CPU they would have used."""
-    total = 0.0
-    for pid in pids:
-        try:
-            for tid in os.listdir(f"/proc/{pid}/task"):
-                with open(f"/proc/{pid}/task/{tid}/schedstat") as f:
-                    run, wait = f.read().split()[:2]
-                total += (int(run) + int(wait)) * 1e-9
-        except (OSError, ValueError):
-            continue
-    return total
-
-
-def descendants(root, stats):
-    """root and every process below it."""
-    children = {}
-    for pid, (ppid, _, _) in stats.items():
-        children.setdefault(ppid, []).append(pid)
-    out, todo = [], [root]
-    while todo:
-        pid = todo.pop()
-        out.append(pid)
-        todo.extend(children.get(pid, []))
-    return out
-
-
-def tree_usage(root, stats=None):
-    """(cpu seconds, resident bytes) summed over a process and all its descendants (roslaunch puts each
-    node in a session of its own, so the process group is not enough)."""
-    stats = stats or proc_table()
-    cpu, rss = 0.0, 0
-    for pid in descendants(root, stats):
-        if pid in stats:
-            cpu += stats[pid][1]
-            rss += stats[pid][2]
-    return cpu, rss
 
 
 class DiagnosticsWatch:
@@ -267,6 +211,17 @@ def run(n, mode, factor, args, port, k=1):
                     tail = " | ".join(l.strip() for l in f.read().splitlines()[-6:])
                 return "simulated time did not start: " + tail
             res["start"] = time.time() - t_launch
+            # What the start was made of: the registrations of topics with the master, and the CPU the master
+            # and the managers spent on it (each registration is a round trip between the two).
+            at_start = proc_table()
+            res["start_master"] = cpu_of(named(launch.pid, "rosmaster", at_start), at_start)
+            res["start_managers"] = cpu_of(named(launch.pid, "fleet_manager", at_start), at_start)
+            try:
+                import rosgraph.masterapi
+                pubs, subs, _ = rosgraph.masterapi.Master("/scale_benchmark").getSystemState()
+                res["registrations"] = sum(len(nodes) for _, nodes in pubs + subs)
+            except Exception:  # a master that does not answer leaves the column empty
+                res["registrations"] = None
             while time.time() < deadline and not seconds.snapshot():
                 time.sleep(0.1)
             if not seconds.snapshot():
@@ -276,16 +231,8 @@ def run(n, mode, factor, args, port, k=1):
             perf = None
             if args.profile:
                 # The manager (and the external consumer): cpu-clock samples with DWARF call chains.
-                def named(root, name):
-                    found = []
-                    for pid in descendants(root, stats):
-                        try:
-                            if name in open(f"/proc/{pid}/cmdline").read():
-                                found.append(pid)
-                        except OSError:
-                            pass
-                    return found
-                pids = named(launch.pid, "fleet_manager") + (named(consumer.pid, "sensor_consumer") if consumer else [])
+                pids = (named(launch.pid, "fleet_manager", stats) +
+                        (named(consumer.pid, "sensor_consumer", stats) if consumer else []))
                 perf_data = os.path.join(args.profile, f"perf_{n}_{mode}_{factor:g}.data")
                 perf = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", str(args.profile_hz),
                                          "--call-graph", "dwarf,16384", "-o", perf_data,
@@ -392,6 +339,8 @@ def fmt(res, n, mode):
     return (f"{res['rtf']:>8.2f} {delivered} {res['cpu_sim']:>6.0f} {res['cpu_consumer']:>6.0f} {res['demand']:>6.0f} "
             f"{res['us_per_vs']:>9.0f} {res['mib']:>7.0f} {res['start']:>6.1f}"
             + f" {res['us_per_step']:>8.0f}"
+            + f" {res['registrations'] if res.get('registrations') is not None else '?':>6}"
+            + f" {res.get('start_master', float('nan')):>6.1f} {res.get('start_managers', float('nan')):>6.1f}"
             + (f" {res['statuses']:>10.0f}" if "statuses" in res else "")), want_msgs, want_ranges
 
 
@@ -466,9 +415,12 @@ def main():
           "(checked against the configuration every second); CPU % of one core of the launch (manager, master, "
           "rosout) and of the external consumer; CPU they wanted (ran or waited to run: on a busy machine, what "
           "they would have used); CPU us per vehicle and simulated second (both); resident MiB (both); seconds "
-          "from roslaunch to simulated time starting; wall us per physics step (0.01 s)")
+          "from roslaunch to simulated time starting; wall us per physics step (0.01 s); at the start: topic "
+          "registrations with the master (publishers and subscribers, every node), CPU seconds the master and "
+          "the managers had used")
     print(f"{'vehicles':>8} {'managers':>8} {'consumers':>9} {'requested':>9} {'RTF':>8} {'msgs/s':>10} {'ranges/s':>11} "
           f"{'rates':>8} {'CPU %':>6} {'cons %':>6} {'want %':>6} {'us/veh-s':>9} {'MiB':>7} {'start':>6} {'us/step':>8}"
+          f" {'regs':>6} {'mst s':>6} {'mgr s':>6}"
           + (f" {'statuses/s':>10}" if args.diagnostics == "listened" else ""))
     port = 11611
     profiles = []
@@ -478,7 +430,10 @@ def main():
         for k in managers:
             for mode in modes:
                 for factor in factors:
-                    # A fresh rospy per run: each run has its own master.
+                    # A fresh rospy per run: each run has its own master, on a machine that has settled.
+                    idle = settle()
+                    if idle < 0.9:
+                        print(f"(the machine was only {100 * idle:.0f} % idle before the next run)", flush=True)
                     port += 1
                     r = subprocess.run([sys.executable, __file__, "--one", str(n), mode, str(factor), str(port), str(k)]
                                        + sys.argv[1:], capture_output=True, text=True)

@@ -13,6 +13,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_log_throttle.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_registry_index.cpp
+  test/core/test_step_barrier.cpp
   test/core/test_step_grid.cpp
   test/core/test_twist_command.cpp
   test/core/test_vehicle_model.cpp)

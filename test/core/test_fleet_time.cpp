@@ -1,4 +1,4 @@
-// The lockstep barrier, the fleet registry, scripted commands and fleet validation.
+// The lockstep rounds, the fleet registry, scripted commands and fleet validation.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -12,90 +12,11 @@
 #include "romeo/core/fleet/fleet_registry.h"
 #include "romeo/core/sensors/sonar_ring.h"
 #include "romeo/core/time/lockstep_rounds.h"
-#include "romeo/core/time/step_barrier.h"
 
 namespace romeo
 {
 namespace
 {
-
-// Each test has a barrier of its own, as each manager does.
-class StepBarrierTest : public ::testing::Test
-{
-protected:
-  StepBarrier b_;
-  std::vector<int> ids_;
-  void SetUp() override { b_.setTime(0.0); }
-  void TearDown() override
-  {
-    for (int id : ids_)
-      b_.leave(id);
-  }
-  int join(const std::string& name, StepBarrier::Role role, const std::string& group)
-  {
-    ids_.push_back(b_.join(name, role, group));
-    return ids_.back();
-  }
-};
-
-TEST_F(StepBarrierTest, ProducersMustFinishTheStepConsumersMayTrailByTheLag)
-{
-  const int motion = join("motion", StepBarrier::Role::Producer, "/r1");
-  const int laser = join("laser", StepBarrier::Role::Consumer, "/r1");
-  EXPECT_TRUE(b_.clear(0.0, 0.2));
-  EXPECT_FALSE(b_.clear(0.01, 0.2));  // the producer has not stepped 0.01 yet
-  EXPECT_EQ(b_.holder(0.01, 0.2), "motion");
-  b_.report(motion, 0.01);
-  EXPECT_TRUE(b_.clear(0.01, 0.2));
-  b_.report(motion, 0.30);
-  EXPECT_FALSE(b_.clear(0.30, 0.2));  // the consumer is still at 0
-  EXPECT_EQ(b_.holder(0.30, 0.2), "laser");
-  b_.report(laser, 0.10);
-  EXPECT_TRUE(b_.clear(0.30, 0.2));
-  EXPECT_TRUE(b_.waitClear(0.30, 0.2, 0.01));
-}
-
-TEST_F(StepBarrierTest, ConsumersOfGroupsWithoutProducersNeverHold)
-{
-  join("lonely_laser", StepBarrier::Role::Consumer, "/nobody");
-  EXPECT_TRUE(b_.clear(100.0, 0.1));
-}
-
-TEST_F(StepBarrierTest, PeriodicMembersAreHandedTheirTimesAndMustFinishThem)
-{
-  join("motion", StepBarrier::Role::Producer, "/r1");
-  std::vector<double> handed;
-  const int gps = b_.joinPeriodic("gps", "/r1", 0.2, [&](double t) { handed.push_back(t); });
-  ids_.push_back(gps);
-  b_.dispatch(0.0);
-  b_.dispatch(0.15);
-  b_.dispatch(0.41);
-  ASSERT_EQ(handed.size(), 3u);
-  EXPECT_DOUBLE_EQ(handed[0], 0.0);
-  EXPECT_DOUBLE_EQ(handed[1], 0.2);
-  EXPECT_DOUBLE_EQ(handed[2], 0.4);
-  // Producer aside (give it progress), the unfinished times hold the clock once they are lag behind.
-  b_.report(ids_[0], 10.0);
-  EXPECT_TRUE(b_.clear(0.3, 0.5));
-  EXPECT_FALSE(b_.clear(0.6, 0.3));
-  EXPECT_EQ(b_.holder(0.6, 0.3), "gps");
-  b_.finish(gps, 0.2);
-  EXPECT_TRUE(b_.clear(0.6, 0.3));  // 0.4 is outstanding but within the lag
-  b_.finish(gps, 0.4);
-  EXPECT_TRUE(b_.clear(5.0, 0.0));
-}
-
-TEST_F(StepBarrierTest, TicksReachOnlyProducers)
-{
-  const int motion = join("motion", StepBarrier::Role::Producer, "/r1");
-  const int odo = join("odometry", StepBarrier::Role::Consumer, "/r1");
-  int produced = 0, consumed = 0;
-  b_.setTickHandler(motion, [&](double) { ++produced; });
-  b_.setTickHandler(odo, [&](double) { ++consumed; });
-  b_.tick(0.01);
-  EXPECT_EQ(produced, 1);
-  EXPECT_EQ(consumed, 0);
-}
 
 // A planar pose and the exact circular arc (or line) it moves along at speed v (m/s) and yaw rate w
 // (rad/s) for dt (s): written here from the closed form, independently of extrapolate().

@@ -7,20 +7,28 @@
 namespace romeo
 {
 
+StepBarrier::Member* StepBarrier::findLocked(int id)
+{
+  if (id < 0 || static_cast<std::size_t>(id) >= members_.size() || !members_[id].present)
+    return nullptr;
+  return &members_[id];
+}
+
 double StepBarrier::thresholdLocked(const Member& m) const
 {
   // Producers must have finished the target step; consumers of a group with producers may trail it by
   // `lag`; consumers of a group without producers wait for nothing and never hold the clock.
   if (m.role == Role::Producer)
     return target_t_;
-  const auto g = producers_per_group_.find(m.group);
-  if (g == producers_per_group_.end() || g->second == 0)
+  if (*m.group_producers == 0)
     return -std::numeric_limits<double>::infinity();
   return target_t_ - target_lag_ - 1e-9;
 }
 
 bool StepBarrier::behindLocked(const Member& m) const
 {
+  if (!m.present)
+    return false;
   if (m.role == Role::Periodic)
     return !m.outstanding.empty() && m.outstanding.front() < target_t_ - target_lag_ - 1e-9;
   return m.progress < thresholdLocked(m);
@@ -29,46 +37,61 @@ bool StepBarrier::behindLocked(const Member& m) const
 void StepBarrier::recountLocked()
 {
   pending_ = 0;
-  for (const auto& kv : members_)
-    if (behindLocked(kv.second))
+  for (const Member& m : members_)
+    if (behindLocked(m))
       ++pending_;
+}
+
+int StepBarrier::addLocked(Member m)
+{
+  const int id = static_cast<int>(members_.size());
+  m.group_producers = &producers_per_group_[m.group];
+  if (m.role == Role::Producer)
+  {
+    ++producers_per_group_[m.group];
+    producers_.push_back(id);
+  }
+  else if (m.role == Role::Periodic)
+    periodic_.push_back(id);
+  members_.push_back(std::move(m));
+  ++present_;
+  // A new producer can make its group's consumers hold; anyone else only counts for itself.
+  if (members_.back().role == Role::Producer)
+    recountLocked();
+  else if (behindLocked(members_.back()))
+    ++pending_;
+  return id;
 }
 
 int StepBarrier::joinPeriodic(const std::string& name, const std::string& group, double period,
                               std::function<void(double)> handler)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  const int id = next_id_++;
-  Member m{ name, Role::Periodic, group, time_, std::move(handler), 0.0, 0, {} };
+  Member m{ name, Role::Periodic, group, nullptr, time_, true, std::move(handler), 0.0, 0, {} };
   m.period = period;
   m.next_k = static_cast<std::int64_t>(std::ceil(time_ / period - 1e-9));
-  members_[id] = std::move(m);
-  recountLocked();
-  return id;
+  return addLocked(std::move(m));
 }
 
 void StepBarrier::finish(int id, double t)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = members_.find(id);
-  if (it == members_.end())
+  Member* m = findLocked(id);
+  if (!m)
     return;
-  Member& m = it->second;
-  const bool was_behind = behindLocked(m);
-  while (!m.outstanding.empty() && m.outstanding.front() <= t + 1e-12)
-    m.outstanding.pop_front();
-  if (was_behind && !behindLocked(m) && --pending_ == 0)
+  const bool was_behind = behindLocked(*m);
+  while (!m->outstanding.empty() && m->outstanding.front() <= t + 1e-12)
+    m->outstanding.pop_front();
+  if (was_behind && !behindLocked(*m) && --pending_ == 0)
     changed_.notify_all();
 }
 
 void StepBarrier::dispatch(double t)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (auto& kv : members_)
+  for (int id : periodic_)
   {
-    Member& m = kv.second;
-    if (m.role != Role::Periodic)
-      continue;
+    Member& m = members_[id];
     // Times are k * period from the index, so every run hands out exactly the same times.
     while (static_cast<double>(m.next_k) * m.period <= t + 1e-9)
     {
@@ -85,41 +108,43 @@ void StepBarrier::dispatch(double t)
 int StepBarrier::join(const std::string& name, Role role, const std::string& group)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  const int id = next_id_++;
-  members_[id] = Member{ name, role, group, time_, nullptr, 0.0, 0, {} };
-  if (role == Role::Producer)
-    ++producers_per_group_[group];
-  recountLocked();
-  return id;
+  return addLocked(Member{ name, role, group, nullptr, time_, true, nullptr, 0.0, 0, {} });
 }
 
 void StepBarrier::leave(int id)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = members_.find(id);
-  if (it == members_.end())
+  Member* m = findLocked(id);
+  if (!m)
     return;
-  if (it->second.role == Role::Producer)
-    --producers_per_group_[it->second.group];
-  members_.erase(it);
-  recountLocked();
+  const bool was_behind = behindLocked(*m);
+  m->present = false;
+  m->on_tick = nullptr;
+  m->outstanding.clear();
+  --present_;
+  auto& list = m->role == Role::Producer ? producers_ : periodic_;
+  list.erase(std::remove(list.begin(), list.end(), id), list.end());
+  if (m->role == Role::Producer)
+  {
+    --producers_per_group_[m->group];
+    recountLocked();  // its group's consumers may no longer hold
+  }
+  else if (was_behind)
+    --pending_;
   changed_.notify_all();
 }
 
 void StepBarrier::report(int id, double t)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = members_.find(id);
-  if (it == members_.end())
+  Member* m = findLocked(id);
+  if (!m || m->role == Role::Periodic || !(t > m->progress))
     return;
-  Member& m = it->second;
-  if (m.role == Role::Periodic || !(t > m.progress))
-    return;
-  const double threshold = thresholdLocked(m);
-  const bool was_behind = m.progress < threshold;
-  m.progress = t;
+  const double threshold = thresholdLocked(*m);
+  const bool was_behind = m->progress < threshold;
+  m->progress = t;
   // O(1) per report: only the member that brings the count of laggards to zero wakes the clock.
-  if (was_behind && m.progress >= threshold && --pending_ == 0)
+  if (was_behind && m->progress >= threshold && --pending_ == 0)
     changed_.notify_all();
 }
 
@@ -133,9 +158,8 @@ void StepBarrier::start(double t0)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   time_ = t0;
-  for (auto& kv : members_)
+  for (Member& m : members_)
   {
-    Member& m = kv.second;
     m.progress = std::max(m.progress, t0);
     if (m.role == Role::Periodic)
       m.next_k = std::max(m.next_k, static_cast<std::int64_t>(std::ceil(t0 / m.period - 1e-9)));
@@ -152,9 +176,8 @@ double StepBarrier::time() const
 void StepBarrier::setTickHandler(int id, std::function<void(double)> handler)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = members_.find(id);
-  if (it != members_.end())
-    it->second.on_tick = std::move(handler);
+  if (Member* m = findLocked(id))
+    m->on_tick = std::move(handler);
 }
 
 void StepBarrier::claim()
@@ -173,9 +196,9 @@ void StepBarrier::tick(double t)
 {
   // Handlers only enqueue work, so calling them under the lock keeps a member from leaving mid-call.
   std::lock_guard<std::mutex> lock(mutex_);
-  for (auto& kv : members_)
-    if (kv.second.role == Role::Producer && kv.second.on_tick)
-      kv.second.on_tick(t);
+  for (int id : producers_)
+    if (members_[id].on_tick)
+      members_[id].on_tick(t);
 }
 
 void StepBarrier::setTargetLocked(double t, double lag)
@@ -225,16 +248,16 @@ std::string StepBarrier::holder(double t, double lag)
 {
   std::lock_guard<std::mutex> lock(mutex_);
   setTargetLocked(t, lag);
-  for (const auto& kv : members_)
-    if (behindLocked(kv.second))
-      return kv.second.name;
+  for (const Member& m : members_)
+    if (behindLocked(m))
+      return m.name;
   return "";
 }
 
 std::size_t StepBarrier::size() const
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  return members_.size();
+  return present_;
 }
 
 }  // namespace romeo

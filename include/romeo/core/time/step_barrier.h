@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace romeo
 {
@@ -84,22 +85,30 @@ private:
     std::string name;
     Role role;
     std::string group;
+    const int* group_producers;  ///< its group's count in producers_per_group_ (map nodes do not move)
     double progress;
+    bool present = true;             ///< false once it left (ids index members_, so it stays in place)
     std::function<void(double)> on_tick;
     double period = 0.0;             ///< Periodic: s
     std::int64_t next_k = 0;         ///< Periodic: index of the next time to hand out
     std::deque<double> outstanding;  ///< Periodic: handed out, not finished
   };
+  Member* findLocked(int id);
+  int addLocked(Member m);
   bool behindLocked(const Member& m) const;
   double thresholdLocked(const Member& m) const;
   void recountLocked();
   void setTargetLocked(double t, double lag);
 
+  // Every tick walks the members a few times (a thousand vehicles are several thousand members), so a
+  // member is found by index and its group's producers through a pointer: no lookup by name per tick.
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::function<bool()> helper_;
-  std::map<int, Member> members_;
-  int next_id_ = 0;
+  std::vector<Member> members_;  ///< indexed by id
+  std::vector<int> producers_;   ///< ids of present producers, in joining order
+  std::vector<int> periodic_;    ///< ids of present periodic members, in joining order
+  std::size_t present_ = 0;
   double time_ = 0.0;
   bool claimed_ = false;
   std::map<std::string, int> producers_per_group_;
