@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "romeo/core/serial/emulated_port.h"
 #include "romeo/core/serial/line_capture.h"
 #include "romeo/core/serial/serial_line.h"
 #include "romeo/core/serial/serial_session.h"
@@ -23,6 +24,14 @@ namespace romeo
 namespace capture_test
 {
 
+/// The device end of a pseudo-terminal line at `link`, 38400 baud (what the host writes to it is dropped).
+inline EmulatedPortConfig deviceAt(const std::string& link)
+{
+  EmulatedPortConfig pc;
+  pc.port = link;
+  pc.baud = 38400;
+  return pc;
+}
 
 inline std::string slurp(const std::string& path)
 {

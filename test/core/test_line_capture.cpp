@@ -8,7 +8,6 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -191,15 +190,7 @@ TEST_F(CaptureFile, CorruptRecordsAreRefused)
 TEST_F(CaptureFile, ALivePortRecordsEverythingInOrder)
 {
   const std::string link = tmpPath("capture_link");
-  EmulatedPortConfig pc;
-  pc.port = link;
-  pc.baud = 38400;
-  std::string heard;
-  std::mutex mutex;
-  EmulatedPort device(pc, [&](const char* d, std::size_t n) {
-    std::lock_guard<std::mutex> lock(mutex);
-    heard.append(d, n);
-  });
+  EmulatedPort device(deviceAt(link), [](const char*, std::size_t) {});
   device.open();
   {
     CaptureWriter capture(path_, "live");

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -172,15 +171,7 @@ TEST_F(ReplaySession, ABadReplayFileStopsTheSessionBeforeItStarts)
 TEST_F(ReplaySession, LiveStatusCountsAndModemLinesNotAvailableOnAPty)
 {
   const std::string link = tmpPath("status_link");
-  EmulatedPortConfig pc;
-  pc.port = link;
-  pc.baud = 38400;
-  std::string heard;
-  std::mutex mutex;
-  EmulatedPort emulator(pc, [&](const char* d, std::size_t n) {
-    std::lock_guard<std::mutex> lock(mutex);
-    heard.append(d, n);
-  });
+  EmulatedPort emulator(deviceAt(link), [](const char*, std::size_t) {});
   emulator.open();
   SerialSessionConfig c;
   c.port = link;

@@ -7,14 +7,19 @@
 namespace romeo
 {
 
-LockstepRounds::LockstepRounds(std::vector<std::string> managers) : managers_(std::move(managers))
+void LockstepRounds::checkManagers(const std::vector<std::string>& managers)
 {
-  if (managers_.empty())
+  if (managers.empty())
     throw ConfigError("managers", "must name at least one manager");
   std::set<std::string> seen;
-  for (const std::string& m : managers_)
+  for (const std::string& m : managers)
     if (!seen.insert(m).second)
       throw ConfigError("managers", "names manager '" + m + "' twice");
+}
+
+LockstepRounds::LockstepRounds(std::vector<std::string> managers) : managers_(std::move(managers))
+{
+  checkManagers(managers_);
 }
 
 std::string LockstepRounds::report(const std::string& manager, double t, const std::vector<int>& ids)

@@ -39,7 +39,7 @@ std::string listed(const std::vector<std::string>& names)
 
 void FleetLockstepConfig::validate() const
 {
-  LockstepRounds check(managers);  // throws ConfigError("managers") for an empty list or a repeated name
+  LockstepRounds::checkManagers(managers);
   requirePositive("join_timeout", join_timeout);
   requirePositive("stall_report", stall_report);
 }

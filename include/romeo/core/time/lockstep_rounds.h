@@ -17,8 +17,10 @@ namespace romeo
 class LockstepRounds
 {
 public:
-  /// managers: the node names of the fleet's managers, the clock's first. Throws ConfigError("managers")
-  /// if empty or if a name repeats.
+  /// Throws ConfigError("managers") for an empty list or a name given twice (what a configuration that
+  /// lists the managers must pass).
+  static void checkManagers(const std::vector<std::string>& managers);
+  /// managers: the node names of the fleet's managers, the clock's first; checked by checkManagers.
   explicit LockstepRounds(std::vector<std::string> managers);
 
   /// A manager reports t with the robot ids of its vehicles. Returns "" if accepted, or why not: a
