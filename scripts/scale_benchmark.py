@@ -387,6 +387,7 @@ def main():
     p.add_argument("--managers", default="1", help="managers the fleet is split over, comma-separated (e.g. 1,2,4)")
     p.add_argument("--identity", type=int, metavar="K", help="check four vehicles publish the same bytes in one "
                    "manager and over K managers (K > 2), instead of measuring")
+    p.add_argument("--settle", type=float, default=60.0, help="longest wait (s) for an idle machine before each run")
     p.add_argument("--diagnostics", default="idle", choices=("off", "idle", "listened"),
                    help="off: diagnostic_period 0; idle: the default, nobody listens; listened: this script "
                         "subscribes to /diagnostics")
@@ -431,7 +432,7 @@ def main():
             for mode in modes:
                 for factor in factors:
                     # A fresh rospy per run: each run has its own master, on a machine that has settled.
-                    idle = settle()
+                    idle = settle(args.settle)
                     if idle < 0.9:
                         print(f"(the machine was only {100 * idle:.0f} % idle before the next run)", flush=True)
                     port += 1
@@ -469,6 +470,7 @@ if __name__ == "__main__":
         parser.add_argument("--profile-hz", type=int, default=499)
         parser.add_argument("--diagnostics", default="idle")
         parser.add_argument("--managers")
+        parser.add_argument("--settle")
         a = parser.parse_args(sys.argv[7:])
         res = run(int(n), mode, float(factor), a, int(port), int(k))
         if isinstance(res, dict) and "profile" in res:

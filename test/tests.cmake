@@ -53,6 +53,12 @@ catkin_run_tests_target(nmea corpus nmea-corpus.xml
   COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/nmea_corpus_check --dump $<TARGET_FILE:nmea_fix_dump> --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/nmea-corpus.xml"
   DEPENDENCIES nmea_fix_dump)
 
+# The scale benchmark as shipped, small (test/benchmark_check): two vehicles at real time, consumed in the
+# manager and by the external consumer, every second's messages as configured, the pace as asked.
+catkin_run_tests_target(benchmark two_vehicles benchmark-two_vehicles.xml
+  COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/benchmark_check --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/benchmark-two_vehicles.xml"
+  DEPENDENCIES fleet_manager sensor_consumer romeo_nodelets)
+
 # Rules of the tree a compiler does not check (test/lint/check_tree.py): the core includes no ROS header,
 # the ROS layer no nodelet, the drivers reach no simulator, emulator, lockstep or fleet header (directly
 # or through others), and no file cites a document outside the repository.

@@ -19,7 +19,9 @@ import os
 import re
 import sys
 import time
-from xml.sax.saxutils import escape, quoteattr
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'scripts'))
+import junit_file  # noqa: E402
 
 # Include prefixes of ROS 1 packages (and of what catkin generates for our messages).
 ROS_PREFIXES = ('ros/', 'nodelet/', 'pluginlib/', 'tf2_ros/', 'tf2_msgs/', 'tf2_geometry_msgs/',
@@ -163,15 +165,9 @@ def main():
             print('  ' + b)
     failures = sum(1 for _, bad, _ in results if bad)
     if args.junit:
-        os.makedirs(os.path.dirname(os.path.abspath(args.junit)), exist_ok=True)
-        with open(args.junit, 'w') as f:
-            f.write('<?xml version="1.0" encoding="utf-8"?>\n<testsuite name="romeo.tree" tests="%d" errors="0" '
-                    'failures="%d">\n' % (len(results), failures))
-            for name, bad, secs in results:
-                body = '' if not bad else '<failure message=%s>%s</failure>' % (
-                    quoteattr('%d violation(s)' % len(bad)), escape('\n'.join(bad)))
-                f.write('  <testcase classname="romeo.tree" name="%s" time="%.3f">%s</testcase>\n' % (name, secs, body))
-            f.write('</testsuite>\n')
+        junit_file.write(args.junit, 'romeo.tree',
+                         [(name, secs, ('%d violation(s)' % len(bad), '\n'.join(bad)) if bad else None)
+                          for name, bad, secs in results])
     return 1 if failures else 0
 
 
