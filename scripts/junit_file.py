@@ -1,5 +1,7 @@
 """A JUnit result file, for catkin_test_results to judge a check written in Python (the suite's checks
-outside gtest and rostest: the tree's rules, the NMEA corpus, the rviz screenshots, the benchmark)."""
+outside gtest and rostest: the tree's rules, the NMEA corpus, the rviz screenshots, the benchmark).
+Not Debian's python3-junit.xml: its files put the suite under a <testsuites> root that repeats the
+totals, and catkin_test_results adds the root's totals to the suite's, counting every test twice."""
 import os
 import re
 from xml.sax.saxutils import escape, quoteattr
