@@ -107,6 +107,7 @@ add_library(romeo_core
   src/core/time/step_barrier_status.cpp
   src/core/time/hold_report.cpp
   src/core/time/step_grid.cpp
+  src/core/control/run_control.cpp
   # participation: nodes outside the simulation in its lockstep (configuration, command delays)
   src/core/participation/command_delays.cpp
   src/core/participation/participation_config.cpp

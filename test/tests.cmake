@@ -15,6 +15,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_odometry_consistency.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_participation_config.cpp
+  test/core/test_run_control.cpp
   test/core/test_registry_index.cpp
   test/core/test_step_barrier.cpp
   test/core/test_step_barrier_external.cpp

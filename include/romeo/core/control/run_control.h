@@ -1,0 +1,88 @@
+// Run-time control of a simulated clock that ticks in steps: pause, resume and step N (docs/topics.md#run-time-control).
+// ROS-free. Ticks are counted (tick k is the clock's time start_time + k * step), so a hold and a step are
+// exact: `step N` from a hold at tick h holds at tick h + N, at any real-time factor. The clock's thread asks
+// decide(k) before anything of tick k leaves it (for a split fleet: before the fleet hears of k) and, when it
+// said so, calls hold(k) once tick k is complete; the requests come from other threads (the services) and
+// wait for the hold they asked for. Timeouts are wall seconds without the clock making progress.
+#ifndef ROMEO_CORE_CONTROL_RUN_CONTROL_H
+#define ROMEO_CORE_CONTROL_RUN_CONTROL_H
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <string>
+
+namespace romeo
+{
+
+/// Parameters of the run control (the clock's private namespace).
+struct RunControlConfig
+{
+  double control_timeout = 10.0;  ///< wall s a pause or step waits while the clock makes no progress
+                                  ///< before it answers failure (the request stays in effect)
+  void validate() const;
+};
+
+/// The state machine; thread-safe.
+class RunControl
+{
+public:
+  /// What a request answers. Ticks are -1 when not known.
+  struct Answer
+  {
+    bool ok = false;
+    std::string message;       ///< why not (ok false), or what happened
+    std::int64_t from = -1;    ///< step: the tick the steps count from (the hold, or the first tick a running clock
+                               ///< can hold at); resume: the tick it was held at
+    std::int64_t held = -1;    ///< the tick the clock holds at now (ok true)
+  };
+
+  explicit RunControl(const RunControlConfig& config = RunControlConfig());
+
+  // --- the clock's thread ---
+  /// Tick k (0, 1, 2, ... in order) is about to go out: true if the clock must hold once k is complete.
+  bool decide(std::int64_t k);
+  /// Tick k, which decide(k) said to hold after, is complete (everything of it published): answers the
+  /// waiting requests and waits until resume() or step() releases the clock (true) or until stop or
+  /// shutdown() (false). Polls stop every 50 ms of wall time.
+  bool hold(std::int64_t k, const std::atomic<bool>& stop);
+
+  // --- requests (any other thread) ---
+  /// Holds the clock at the first tick it can (the next one decided) and waits for that hold.
+  Answer pause();
+  /// Lets a held clock run free (also cancels the hold a pause or step asked for).
+  Answer resume();
+  /// Holds n ticks after the hold (held: the tick held at; running: the tick a pause would hold at) and waits for it.
+  Answer step(std::int64_t n);
+  /// Wakes every waiting request and the clock for good (the clock is going away).
+  void shutdown();
+
+  /// True while the clock is held (hold() waiting).
+  bool held() const;
+
+private:
+  using SteadyClock = std::chrono::steady_clock;
+  static constexpr std::int64_t kFree = std::numeric_limits<std::int64_t>::max();
+  /// The first tick a hold can happen at now (called with mutex_ held).
+  std::int64_t nextHoldableLocked() const;
+  /// Waits until the clock holds at target, the request is superseded (stop_at_ no longer target), the clock
+  /// makes no progress for control_timeout, or shutdown (called with the lock held).
+  Answer waitHeldLocked(std::unique_lock<std::mutex>& lock, std::int64_t target, std::int64_t from);
+
+  RunControlConfig config_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::int64_t stop_at_ = kFree;   ///< the clock holds after the first tick >= this one
+  std::int64_t decided_ = -1;      ///< the last tick decided
+  bool held_ = false;              ///< hold() is waiting, at held_at_
+  std::int64_t held_at_ = -1;
+  bool shutdown_ = false;
+  SteadyClock::time_point progress_at_;  ///< wall time of the clock's last decide() or hold()
+};
+
+}  // namespace romeo
+
+#endif  // ROMEO_CORE_CONTROL_RUN_CONTROL_H

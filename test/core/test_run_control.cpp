@@ -1,0 +1,233 @@
+// RunControl (pause, resume, step N) against a clock thread that counts its ticks, without a master.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "romeo/core/common/config_check.h"
+#include "romeo/core/control/run_control.h"
+
+namespace romeo
+{
+namespace
+{
+
+/// A clock as SimClock runs one: decide(k), complete tick k, hold if told, go on to k + 1.
+class FakeClock
+{
+public:
+  explicit FakeClock(RunControl& control, bool start = true) : control_(control)
+  {
+    if (start)
+      begin();
+  }
+  ~FakeClock()
+  {
+    stop_ = true;
+    if (thread_.joinable())
+      thread_.join();
+  }
+  void begin()
+  {
+    thread_ = std::thread([this] {
+      for (std::int64_t k = 0; !stop_; ++k)
+      {
+        const bool holds = control_.decide(k);
+        completed_ = k;  // tick k is done (what a vehicle would publish at k is out)
+        if (holds && !control_.hold(k, stop_))
+          return;
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      }
+    });
+  }
+  std::int64_t completed() const { return completed_; }
+
+private:
+  RunControl& control_;
+  std::atomic<bool> stop_{ false };
+  std::atomic<std::int64_t> completed_{ -1 };
+  std::thread thread_;
+};
+
+/// Polls pred (called until it returns true, never after) for up to 5 s of wall time.
+template <typename Pred>
+bool eventually(Pred pred)
+{
+  for (int i = 0; i < 5000; ++i)
+  {
+    if (pred())
+      return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
+}
+
+TEST(RunControl, PauseHoldsAtTheTickItAnswersAndNoTickFollows)
+{
+  RunControl control;
+  FakeClock clock(control);
+  ASSERT_TRUE(eventually([&] { return clock.completed() > 20; }));
+  const RunControl::Answer a = control.pause();
+  ASSERT_TRUE(a.ok) << a.message;
+  EXPECT_TRUE(control.held());
+  EXPECT_EQ(clock.completed(), a.held);
+  // Held: nothing moves (a bounded look, the clock would tick every 0.1 ms).
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(clock.completed(), a.held);
+  const RunControl::Answer again = control.pause();
+  EXPECT_TRUE(again.ok);
+  EXPECT_EQ(again.held, a.held);
+  EXPECT_EQ(again.message, "already held");
+}
+
+TEST(RunControl, StepNHoldsExactlyNTicksLater)
+{
+  RunControl control;
+  FakeClock clock(control);
+  const RunControl::Answer p = control.pause();
+  ASSERT_TRUE(p.ok) << p.message;
+  for (std::int64_t n : { 1, 7, 100, 1 })
+  {
+    const std::int64_t before = clock.completed();
+    const RunControl::Answer s = control.step(n);
+    ASSERT_TRUE(s.ok) << s.message;
+    EXPECT_EQ(s.from, before);
+    EXPECT_EQ(s.held, before + n);
+    EXPECT_EQ(clock.completed(), before + n);
+    EXPECT_TRUE(control.held());
+  }
+  const RunControl::Answer zero = control.step(0);
+  ASSERT_TRUE(zero.ok);
+  EXPECT_EQ(zero.held, clock.completed());
+  EXPECT_FALSE(control.step(-1).ok);
+}
+
+TEST(RunControl, StepOnARunningClockCountsFromWhereAPauseWouldHold)
+{
+  RunControl control;
+  FakeClock clock(control);
+  ASSERT_TRUE(eventually([&] { return clock.completed() > 5; }));
+  const RunControl::Answer s = control.step(50);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_GE(s.from, 5);
+  EXPECT_EQ(s.held, s.from + 50);
+  EXPECT_EQ(clock.completed(), s.held);
+}
+
+TEST(RunControl, ResumeLetsTheClockRunAndIsIdempotent)
+{
+  RunControl control;
+  FakeClock clock(control);
+  const RunControl::Answer p = control.pause();
+  ASSERT_TRUE(p.ok);
+  const RunControl::Answer r = control.resume();
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.message, "resumed from tick " + std::to_string(p.held));
+  EXPECT_EQ(r.from, p.held);
+  ASSERT_TRUE(eventually([&] { return clock.completed() > p.held + 10; }));
+  EXPECT_FALSE(control.held());
+  const RunControl::Answer again = control.resume();
+  EXPECT_TRUE(again.ok);
+  EXPECT_EQ(again.message, "already running");
+}
+
+TEST(RunControl, PauseBeforeTheClockStartsHoldsAtTheFirstTick)
+{
+  RunControl control;
+  FakeClock clock(control, false);
+  RunControl::Answer a;
+  std::thread asker([&] { a = control.pause(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  clock.begin();
+  asker.join();
+  ASSERT_TRUE(a.ok) << a.message;
+  EXPECT_EQ(a.held, 0);
+  EXPECT_EQ(clock.completed(), 0);
+}
+
+TEST(RunControl, AClockThatMakesNoProgressIsAnsweredAfterTheTimeoutAndTheRequestStays)
+{
+  RunControlConfig c;
+  c.control_timeout = 0.2;
+  RunControl control(c);
+  FakeClock clock(control, false);
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunControl::Answer a = control.pause();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(a.ok);
+  EXPECT_NE(a.message.find("control_timeout"), std::string::npos) << a.message;
+  EXPECT_GE(waited, 0.2);
+  // The pause stays requested: the clock, once it starts, holds at its first tick.
+  clock.begin();
+  ASSERT_TRUE(eventually([&] { return control.held(); }));
+  EXPECT_EQ(clock.completed(), 0);
+}
+
+TEST(RunControl, AStepThatWaitsLongerThanTheTimeoutWhileTheClockMovesSucceeds)
+{
+  RunControlConfig c;
+  c.control_timeout = 0.2;
+  RunControl control(c);
+  FakeClock clock(control);
+  ASSERT_TRUE(control.pause().ok);
+  // 5000 ticks of >= 0.1 ms each: longer than the timeout, but the clock makes progress all along.
+  const RunControl::Answer s = control.step(5000);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(clock.completed(), s.from + 5000);
+}
+
+TEST(RunControl, AResumeSupersedesAWaitingStep)
+{
+  RunControlConfig c;
+  c.control_timeout = 5.0;
+  RunControl control(c);
+  FakeClock clock(control);
+  ASSERT_TRUE(control.pause().ok);
+  RunControl::Answer s;
+  std::thread asker([&] { s = control.step(1000000000); });
+  ASSERT_TRUE(eventually([&] { return !control.held(); }));
+  EXPECT_TRUE(control.resume().ok);
+  asker.join();
+  EXPECT_FALSE(s.ok);
+  EXPECT_NE(s.message.find("resumed"), std::string::npos) << s.message;
+}
+
+TEST(RunControl, ShutdownWakesTheClockAndTheRequests)
+{
+  RunControl control;
+  std::atomic<bool> stop{ false };
+  bool released = true;
+  std::int64_t k = 0;
+  ASSERT_FALSE(control.decide(k));
+  RunControl::Answer a;
+  std::thread asker([&] { a = control.pause(); });
+  // The clock ticks on until the pause is in: it holds after the next tick decided.
+  EXPECT_TRUE(eventually([&] { return control.decide(++k); }));
+  std::thread clock([&] { released = control.hold(k, stop); });
+  EXPECT_TRUE(eventually([&] { return control.held(); }));
+  asker.join();
+  EXPECT_TRUE(a.ok);
+  EXPECT_EQ(a.held, k);
+  control.shutdown();
+  clock.join();
+  EXPECT_FALSE(released);
+  EXPECT_FALSE(control.step(3).ok);
+}
+
+TEST(RunControlConfig, RejectsANonPositiveTimeoutNamingIt)
+{
+  RunControlConfig c;
+  c.control_timeout = 0.0;
+  try
+  {
+    c.validate();
+    FAIL() << "accepted control_timeout 0";
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("control_timeout"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace romeo
