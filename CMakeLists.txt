@@ -26,7 +26,7 @@ catkin_python_setup()
 
 add_message_files(FILES ActorState.msg ActorStates.msg ActorSync.msg Clearance.msg Collision.msg ConsumedSecond.msg DriveCommand.msg DcxState.msg FleetStep.msg
   FleetAdvance.msg LockstepInputs.msg LockstepAnswer.msg)
-add_service_files(FILES JoinLockstep.srv)
+add_service_files(FILES JoinLockstep.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -200,6 +200,7 @@ add_library(romeo_ros
   src/ros/sim/fleet_step.cpp
   src/ros/sim/sample_schedule.cpp
   src/ros/sim/sim_clock.cpp
+  src/ros/control/run_control_services.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp
   src/ros/sim/truth_feed.cpp

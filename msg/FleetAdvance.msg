@@ -4,3 +4,5 @@
 string clock            # the clock's manager (node name)
 float64 t               # s of simulated time
 FleetStep[] steps       # every manager's report of t
+bool hold               # run control: the fleet holds once t is complete; no manager steps past t until
+                        # the clock publishes this advance again with hold false (docs/topics.md#run-time-control)

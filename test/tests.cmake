@@ -177,6 +177,13 @@ add_dependencies(test_fleet_lockstep fleet_manager)
 add_rostest(test/ros/fleet_see_each_other_split.test DEPENDENCIES test_fleet_see_each_other)
 add_dependencies(test_collision_vehicles fleet_manager)
 add_rostest(test/ros/collision_vehicles_split.test DEPENDENCIES test_collision_vehicles)
+# Run-time control (sim_clock/pause, resume, step): flat out, at real time, and over a split fleet.
+add_rostest_gtest(test_run_control test/ros/run_control.test test/ros/test_run_control.cpp)
+target_link_libraries(test_run_control romeo_ros)
+add_dependencies(test_run_control romeo_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+romeo_quick_test_build(test_run_control)
+add_rostest(test/ros/run_control_rtf.test DEPENDENCIES test_run_control)
+add_rostest(test/ros/run_control_split.test DEPENDENCIES test_run_control fleet_manager)
 # Guidance in the loop (rospy test nodes, test/ros/test_participant_*.py): exact participation (three
 # closed-loop runs the same bytes, the control differs, a killed participant stops time), topic
 # participation (commands applied at k + lag at factors 1, 10 and flat out, and an exact participant's late on

@@ -135,8 +135,13 @@ void FleetLockstep::advanceCb(const FleetAdvance::ConstPtr& m)
          config_.managers.front() + "': two clocks on /fleet_clock");
     return;
   }
+  if (!isClock() && m->t == advanced_t_ && !m->hold)
+    released_t_ = std::max(released_t_, m->t);  // the clock lets the fleet go on from a hold at t
   if (isClock() || m->t <= advanced_t_)
+  {
+    wake_.notify_all();
     return;  // its own, or a repeat of one already taken
+  }
   advances_[m->t] = m;
   wake_.notify_all();
 }
@@ -179,7 +184,7 @@ std::string FleetLockstep::absent(const std::vector<std::string>& managers) cons
   return s;
 }
 
-bool FleetLockstep::advance(double t, const std::atomic<bool>& stop)
+bool FleetLockstep::advance(double t, const std::atomic<bool>& stop, bool hold)
 {
   const auto since = SteadyClock::now();
   const bool joining = advanced_t_ < 0.0;
@@ -243,6 +248,7 @@ bool FleetLockstep::advance(double t, const std::atomic<bool>& stop)
     auto a = boost::make_shared<FleetAdvance>();
     a->clock = self_;
     a->t = t;
+    a->hold = hold;
     std::map<std::string, FleetStep>& round = reports_[t];
     for (const std::string& m : config_.managers)
       a->steps.push_back(round[m]);
@@ -253,10 +259,38 @@ bool FleetLockstep::advance(double t, const std::atomic<bool>& stop)
   }
   advances_.erase(advances_.begin(), advances_.upper_bound(t));
   advanced_t_ = t;
+  holds_ = taken->hold;
   lock.unlock();
   if (isClock())
     advance_pub_.publish(taken);
   take(*taken);
+  return true;
+}
+
+void FleetLockstep::release(double t)
+{
+  auto a = boost::make_shared<FleetAdvance>();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!last_advance_ || last_advance_->t != t)
+      return;
+    *a = *last_advance_;
+    a->hold = false;
+    last_advance_ = a;  // what the clock repeats from now on
+  }
+  advance_pub_.publish(a);
+}
+
+bool FleetLockstep::waitRelease(double t, const std::atomic<bool>& stop)
+{
+  // Held by the run control, not stalled: no hold report here (the clock's services say where it holds).
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (released_t_ < t)
+  {
+    if (!failure_.empty() || stop)
+      return false;
+    wake_.wait_for(lock, std::chrono::milliseconds(50));
+  }
   return true;
 }
 

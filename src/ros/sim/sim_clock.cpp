@@ -44,13 +44,14 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
   readParam(pnh, "join_timeout", c.fleet.join_timeout);
   readParam(pnh, "stall_report", c.fleet.stall_report);
   c.participation = readParticipationConfig(pnh, c.step);
+  c.control = readRunControlConfig(pnh);
   c.validate();
   return c;
 }
 
 SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockConfig& config,
                    const std::string& log_name)
-  : barrier_(context.barrier), config_(config), log_name_(log_name), started_(config.autostart)
+  : barrier_(context.barrier), config_(config), control_(config.control), log_name_(log_name), started_(config.autostart)
 {
   if (!config_.fleet.managers.empty())
     fleet_ = std::make_unique<FleetLockstep>(config_.fleet, context.fleet, ros::this_node::getName(), log_name,
@@ -63,6 +64,8 @@ SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockC
   if (!fleet_ || fleet_->isClock())
     participation_ = std::make_unique<Participation>(context, config_.participation, config_.step,
                                                      config_.fleet.join_timeout, config_.fleet.stall_report, log_name);
+  if (!fleet_ || fleet_->isClock())
+    services_ = std::make_unique<RunControlServices>(pnh, control_, config_.start_time, config_.step, log_name);
   else if (!config_.participation.topics.empty() || !config_.participation.participants.empty())
     ROS_WARN("[%s] wait_for_topics and participants are the fleet clock's (%s): ignored here", log_name.c_str(),
              config_.fleet.managers.front().c_str());
@@ -72,8 +75,10 @@ SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockC
 SimClock::~SimClock()
 {
   stop_ = true;
+  control_.shutdown();
   if (thread_.joinable())
     thread_.join();
+  services_.reset();
 }
 
 bool SimClock::startCb(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
@@ -112,7 +117,7 @@ void SimClock::run()
   barrier.start(tickTime(0).toSec());
   ROS_INFO("[%s] simulated time starts at %.3f s, step %.4f s, real_time_factor %g (%zu barrier members)",
            log_name_.c_str(), config_.start_time, config_.step, config_.real_time_factor, barrier.size());
-  const auto wall_start = WallClock::now();
+  auto wall_start = WallClock::now();
   const auto stall_report = std::chrono::duration_cast<WallClock::duration>(
       std::chrono::duration<double>(config_.fleet.stall_report));
   // /clock every `every` ticks, counted in simulated time so that the stream replays exactly.
@@ -121,6 +126,8 @@ void SimClock::run()
   {
     const double t = tickTime(k).toSec();
     reportLateJoins();
+    // Run control: decided before anything of t leaves the clock, so that a split fleet's advance carries it.
+    bool holds = (!fleet_ || fleet_->isClock()) && control_.decide(k);
     // Lockstep: the tick at t must be fully processed before time moves on.
     const auto held_since = WallClock::now();
     auto next_report = held_since + stall_report;
@@ -141,13 +148,22 @@ void SimClock::run()
     if (fleet_)
     {
       fleet_->done(t);
-      if (!fleet_->advance(t, stop_))
+      if (!fleet_->advance(t, stop_, holds))
         break;
+      holds = holds || fleet_->holds();
     }
     // Every vehicle has completed t: the sensors due at t can take it from the registry now.
     barrier.dispatch(t);
     if (participation_)
       participation_->dispatched(t, stop_);
+    if (holds)
+    {
+      if (!holdAfter(k, t))
+        break;
+      // Paced from the release: a held clock does not catch up the wall time it was held for.
+      wall_start = WallClock::now() - std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
+                                          config_.real_time_factor > 0.0 ? config_.step * k / config_.real_time_factor : 0.0));
+    }
     ++k;
     if (config_.real_time_factor > 0.0 && (!fleet_ || fleet_->isClock()))
       std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
@@ -160,6 +176,21 @@ void SimClock::run()
       publish(next);
     barrier.tick(next);
   }
+}
+
+bool SimClock::holdAfter(std::int64_t k, double t)
+{
+  if (fleet_ && !fleet_->isClock())
+    return fleet_->waitRelease(t, stop_);
+  // What t caused in this manager (sensor casts, odometry, consumers) is published before the pause answers.
+  while (!stop_ && !barrier_.waitIdle(0.1))
+  {
+  }
+  if (!control_.hold(k, stop_))
+    return false;
+  if (fleet_)
+    fleet_->release(t);
+  return true;
 }
 
 void SimClock::reportLateJoins()

@@ -59,7 +59,14 @@ public:
   /// Waits until the fleet has completed t (the clock: every manager reported it, then it advances the
   /// fleet); the others' states at t are then in the registry. False if stopped, or if the fleet cannot go
   /// on (a FATAL has said why: a manager that never joined, a robot id in two managers, a second clock).
-  bool advance(double t, const std::atomic<bool>& stop);
+  /// hold (the clock's): the fleet holds once t is complete (run control), carried in the advance.
+  bool advance(double t, const std::atomic<bool>& stop, bool hold = false);
+  /// The advance of t just taken says that the fleet holds once t is complete (the others' managers).
+  bool holds() const { return holds_; }
+  /// The clock, held at t, lets the fleet go on: the advance of t again, with hold false.
+  void release(double t);
+  /// The other managers, held at t: waits for the clock's release of t. False if stopped or failed.
+  bool waitRelease(double t, const std::atomic<bool>& stop);
 
 private:
   void doneCb(const FleetStep::ConstPtr& m);
@@ -83,6 +90,8 @@ private:
   std::map<double, FleetAdvance::ConstPtr> advances_;       ///< received, not yet taken
   FleetAdvance::ConstPtr last_advance_;                     ///< the clock's, repeated until the next
   double advanced_t_ = -1.0;                                ///< the last time the fleet completed
+  double released_t_ = -1.0;                                ///< the last hold the clock released
+  bool holds_ = false;                                      ///< the advance taken last says hold (clock thread)
   std::string failure_;
 
   ros::NodeHandle nh_;

@@ -17,7 +17,9 @@
 #include <std_srvs/Empty.h>
 
 #include "romeo/core/common/manager_context.h"
+#include "romeo/core/control/run_control.h"
 #include "romeo/core/participation/participation_config.h"
+#include "romeo/ros/control/run_control_services.h"
 #include "romeo/ros/participation/participation.h"
 #include "romeo/ros/sim/fleet_lockstep.h"
 
@@ -39,6 +41,7 @@ struct SimClockConfig
   FleetLockstepConfig fleet;      ///< `managers`, `join_timeout`; no managers: this one alone. `stall_report`
                                   ///< (s): a hold longer than this is reported, naming who holds it
   ParticipationConfig participation;  ///< `wait_for_topics`, `participants` (the fleet's clock only)
+  RunControlConfig control;       ///< `control_timeout`: pause, resume, step (the fleet's clock only)
 
   void validate() const;
 };
@@ -61,11 +64,16 @@ private:
   void publish(double t);
   /// WARNs for every member that joined after time started (StepBarrier::takeLateJoins).
   void reportLateJoins();
+  /// Run control: tick k at t is complete and the fleet holds after it; returns when released (false:
+  /// stopping). Everything of t is out when the services answer: the manager's queues are idle.
+  bool holdAfter(std::int64_t k, double t);
 
   StepBarrier& barrier_;
   SimClockConfig config_;
   std::unique_ptr<FleetLockstep> fleet_;  ///< with `managers`
   std::unique_ptr<Participation> participation_;  ///< the fleet's clock (or the only one)
+  RunControl control_;                             ///< pause, resume, step: the fleet's clock decides
+  std::unique_ptr<RunControlServices> services_;   ///< the fleet's clock (or the only one)
   std::string log_name_;
   ros::Publisher clock_pub_;
   ros::ServiceServer start_srv_;
