@@ -9,7 +9,9 @@
 #include <map>
 
 #include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/NavSatFix.h>
 #include <std_srvs/Trigger.h>
 #include <topic_tools/shape_shifter.h>
 
@@ -85,7 +87,8 @@ std::string changed(const std::map<std::string, std::size_t>& before, const std:
   return s;
 }
 
-bool hasStamp(const Recorder<nav_msgs::Odometry>& r, const ros::Time& t)
+template <typename Msg>
+bool hasStamp(const Recorder<Msg>& r, const ros::Time& t)
 {
   for (const auto& m : r.msgs())
     if (m->header.stamp == t)
@@ -111,6 +114,8 @@ protected:
     }
     clock_rec_.reset(new Recorder<rosgraph_msgs::Clock>(nh_, "/clock"));
     scan_.reset(new Recorder<sensor_msgs::LaserScan>(nh_, vehicles_.front() + "/scan"));
+    fix_.reset(new Recorder<sensor_msgs::NavSatFix>(nh_, vehicles_.front() + "/gps/fix"));
+    gyro_.reset(new Recorder<sensor_msgs::Imu>(nh_, vehicles_.front() + "/gyro"));
   }
 
   /// Held at `at`: every vehicle's last ground_truth is stamped `at`, and once what was on its way has
@@ -143,6 +148,8 @@ protected:
   std::vector<std::unique_ptr<Recorder<nav_msgs::Odometry>>> truth_;
   std::unique_ptr<Recorder<rosgraph_msgs::Clock>> clock_rec_;
   std::unique_ptr<Recorder<sensor_msgs::LaserScan>> scan_;
+  std::unique_ptr<Recorder<sensor_msgs::NavSatFix>> fix_;
+  std::unique_ptr<Recorder<sensor_msgs::Imu>> gyro_;
 };
 
 TEST_F(RunControlTest, PauseHoldsEveryStreamStepAdvancesExactlyResumeRunsOn)
@@ -173,7 +180,9 @@ TEST_F(RunControlTest, PauseHoldsEveryStreamStepAdvancesExactlyResumeRunsOn)
   expectHeld(all, held);
 
   // Step N: exactly N more ground_truth messages per vehicle, one step apart, the last at the answer's time.
-  constexpr std::int64_t kSteps = 37;
+  // N ends the steps on a time the laser (10 Hz), the GPS (5 Hz) and the gyro (50 Hz) sample at (multiples
+  // of their periods): their messages of that time are out when the step answers, not at the next release.
+  const std::int64_t kSteps = 37 + (20 - (tickOf(held) + 37) % 20) % 20;
   std::vector<std::size_t> before;
   for (const auto& t : truth_)
     before.push_back(t->msgs().size());
@@ -184,6 +193,10 @@ TEST_F(RunControlTest, PauseHoldsEveryStreamStepAdvancesExactlyResumeRunsOn)
   EXPECT_EQ(step.response.started_at, held);
   EXPECT_EQ(step.response.held_at, tickTime(tickOf(held) + kSteps));
   expectHeld(all, step.response.held_at);
+  EXPECT_TRUE(hasStamp(*scan_, step.response.held_at)) << "no scan of " << step.response.held_at;
+  // A fix valid at t goes out at t + latency_s (0.1 s, config/gps.yaml): the last one out is that of 0.2 s before.
+  EXPECT_EQ(fix_->last().header.stamp, step.response.held_at - ros::Duration(0.2)) << "gps/fix";
+  EXPECT_TRUE(hasStamp(*gyro_, step.response.held_at)) << "no gyro of " << step.response.held_at;
   for (std::size_t v = 0; v < truth_.size(); ++v)
   {
     const auto& m = truth_[v]->msgs();
