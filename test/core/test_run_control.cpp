@@ -184,9 +184,16 @@ TEST(RunControl, AResumeSupersedesAWaitingStep)
   FakeClock clock(control);
   ASSERT_TRUE(control.pause().ok);
   RunControl::Answer s;
-  std::thread asker([&] { s = control.step(1000000000); });
-  ASSERT_TRUE(eventually([&] { return !control.held(); }));
+  std::atomic<bool> answered{ false };
+  std::thread asker([&] {
+    s = control.step(1000000000);
+    answered = true;
+  });
+  EXPECT_TRUE(eventually([&] { return !control.held(); }));
   EXPECT_TRUE(control.resume().ok);
+  // Bounded: a step the resume did not cancel would wait for its billion ticks.
+  EXPECT_TRUE(eventually([&] { return answered.load(); })) << "the step still waits after the resume";
+  control.shutdown();
   asker.join();
   EXPECT_FALSE(s.ok);
   EXPECT_NE(s.message.find("resumed"), std::string::npos) << s.message;
