@@ -114,6 +114,38 @@ TEST(RunControl, StepOnARunningClockCountsFromWhereAPauseWouldHold)
   EXPECT_EQ(clock.completed(), s.held);
 }
 
+TEST(RunControl, AStepAskedBetweenAPausesDecisionAndItsHoldCountsFromThatHold)
+{
+  RunControl control;
+  std::atomic<bool> stop{ false };
+  std::int64_t k = 0;
+  ASSERT_FALSE(control.decide(k));
+  RunControl::Answer p, s;
+  std::thread pauser([&] { p = control.pause(); });
+  EXPECT_TRUE(eventually([&] { return control.decide(++k); }));  // tick k holds once complete
+  const std::int64_t paused = k;
+  std::thread stepper([&] { s = control.step(3); });
+  EXPECT_TRUE(eventually([&] { return control.holdsAt() == paused + 3; })) << control.holdsAt();
+  pauser.join();
+  EXPECT_FALSE(p.ok);  // superseded by the step, which moved the hold
+  // The clock reaches the hold of tick k, is let go at once, and holds 3 ticks later.
+  std::thread clock([&] {
+    control.hold(paused, stop);
+    for (std::int64_t i = paused + 1; i <= paused + 10; ++i)
+      if (control.decide(i))
+      {
+        control.hold(i, stop);
+        return;
+      }
+  });
+  stepper.join();
+  EXPECT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(s.from, paused);
+  EXPECT_EQ(s.held, paused + 3);
+  control.shutdown();
+  clock.join();
+}
+
 TEST(RunControl, ResumeLetsTheClockRunAndIsIdempotent)
 {
   RunControl control;

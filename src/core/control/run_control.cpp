@@ -154,4 +154,10 @@ bool RunControl::held() const
   return held_;
 }
 
+std::int64_t RunControl::holdsAt() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stop_at_ == kFree ? -1 : stop_at_;
+}
+
 }  // namespace romeo

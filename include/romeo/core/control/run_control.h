@@ -62,6 +62,8 @@ public:
 
   /// True while the clock is held (hold() waiting).
   bool held() const;
+  /// The tick the clock will hold after, as asked by a pause or step (-1: none asked; it runs free).
+  std::int64_t holdsAt() const;
 
 private:
   using SteadyClock = std::chrono::steady_clock;
