@@ -192,6 +192,8 @@ TEST_F(RunControlTest, PauseHoldsEveryStreamStepAdvancesExactlyResumeRunsOn)
   ASSERT_TRUE(step.response.success) << step.response.message;
   EXPECT_EQ(step.response.started_at, held);
   EXPECT_EQ(step.response.held_at, tickTime(tickOf(held) + kSteps));
+  EXPECT_EQ(step.response.message.rfind("held at " + std::to_string(step.response.held_at.toSec()).substr(0, 6), 0), 0u)
+      << step.response.message;
   expectHeld(all, step.response.held_at);
   EXPECT_TRUE(hasStamp(*scan_, step.response.held_at)) << "no scan of " << step.response.held_at;
   // A fix valid at t goes out at t + latency_s (0.1 s, config/gps.yaml): the last one out is that of 0.2 s before.

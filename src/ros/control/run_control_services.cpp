@@ -72,8 +72,13 @@ bool RunControlServices::stepCb(StepSimulation::Request& req, StepSimulation::Re
   if (a.from >= 0)
     res.started_at = tickTime(a.from);
   if (a.ok)
+  {
     res.held_at = tickTime(a.held);
-  if (!a.ok)
+    char at[64];
+    std::snprintf(at, sizeof at, "held at %.6f s", res.held_at.toSec());
+    res.message = at;
+  }
+  else
     ROS_WARN("[%s] step %u: %s", log_name_.c_str(), req.steps, a.message.c_str());
   return true;
 }
