@@ -26,7 +26,7 @@ catkin_python_setup()
 
 add_message_files(FILES ActorState.msg ActorStates.msg ActorSync.msg Clearance.msg Collision.msg ConsumedSecond.msg DriveCommand.msg DcxState.msg FleetStep.msg
   FleetAdvance.msg LockstepInputs.msg LockstepAnswer.msg)
-add_service_files(FILES JoinLockstep.srv StepSimulation.srv)
+add_service_files(FILES JoinLockstep.srv ResetSimulation.srv SetPose.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
@@ -107,6 +107,8 @@ add_library(romeo_core
   src/core/time/step_barrier_status.cpp
   src/core/time/hold_report.cpp
   src/core/time/step_grid.cpp
+  src/core/control/reset_hooks.cpp
+  src/core/control/teleport.cpp
   src/core/control/run_control.cpp
   # participation: nodes outside the simulation in its lockstep (configuration, command delays)
   src/core/participation/command_delays.cpp
@@ -174,6 +176,7 @@ add_library(romeo_ros
   src/ros/common/model_params.cpp
   src/ros/common/node_ping.cpp
   src/ros/common/numbered_publisher.cpp
+  src/ros/common/taken_over_service.cpp
   src/ros/common/odometry_publisher.cpp
   src/ros/common/params.cpp
   src/ros/common/sensor_seed.cpp
@@ -201,6 +204,7 @@ add_library(romeo_ros
   src/ros/sim/sample_schedule.cpp
   src/ros/sim/sim_clock.cpp
   src/ros/control/run_control_services.cpp
+  src/ros/control/set_pose_service.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp
   src/ros/sim/truth_feed.cpp

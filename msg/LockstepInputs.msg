@@ -5,3 +5,5 @@
 # to those numbers, then asks it to answer t.
 float64 t          # s of simulated time
 int64[] seqs       # per input topic: header.seq of its last message so far; -1: none yet
+bool restart       # run control's reset: the run starts over at t; seqs are the old run's last: drop every
+                   # message up to them, reset the node, and answer nothing for this message

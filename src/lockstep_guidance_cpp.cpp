@@ -116,6 +116,12 @@ public:
   std::string stats_path_;
   std::mt19937 random_;
   void filterYawRate(double z) { yaw_rate_ = 0.7 * yaw_rate_ + 0.3 * z; }
+  /// The simulation started over (sim_clock/reset): what it knew of the old run goes.
+  void reset()
+  {
+    scan_.reset();
+    yaw_rate_ = 0.0;
+  }
 
   sensor_msgs::LaserScan::ConstPtr scan_;
   double yaw_rate_ = 0.0;  ///< rad/s, filtered over gyro and odom in the order received
@@ -167,6 +173,7 @@ int main(int argc, char** argv)
     if (g.stats_at_ > 0.0 && t >= g.stats_at_ - 1e-9 && !g.done_.exchange(true))
       g.writeStats();
   });
+  p.onReset([&g](double) { g.reset(); });
   ros::AsyncSpinner spinner(1);  // the node's own queue (/clock, rosout): the helper has its own thread
   spinner.start();
   if (!p.join(join_timeout))

@@ -15,6 +15,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_odometry_consistency.cpp
   test/core/test_odometry_integrator.cpp
   test/core/test_participation_config.cpp
+  test/core/test_reset.cpp
   test/core/test_run_control.cpp
   test/core/test_registry_index.cpp
   test/core/test_step_barrier.cpp
@@ -189,7 +190,7 @@ add_rostest(test/ros/run_control_split.test DEPENDENCIES test_run_control fleet_
 # participation (commands applied at k + lag at factors 1, 10 and flat out, and an exact participant's late on
 # their link; a silent topic is a FATAL), no
 # dropped messages flat out.
-foreach(t participant_exact participant_topic participant_messages)
+foreach(t participant_exact participant_topic participant_messages reset_replay)
   add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets ${PROJECT_NAME}_generate_messages_py)
 endforeach()
 add_dependencies(test_bad_fleet fleet_manager)

@@ -19,7 +19,8 @@ step(t) publishes with t) drives the vehicle from t + lag on. So the node's inpu
 stream of the simulation are the same in every run, whatever the node's compute time. Callbacks and step()
 run on one thread of the helper's, one at a time. A gap in an input's header.seq (a message lost on the way)
 is an ERROR: the node then waits for ever, and the clock names it. The node must not read the time from
-rospy.Time.now() (it depends on when /clock arrived) but from t.
+rospy.Time.now() (it depends on when /clock arrived) but from t. After a reset of the simulation
+(sim_clock/reset) the helper drops what it holds of the old run and calls the node's on_reset(t0) first.
 """
 import collections
 import queue
@@ -55,9 +56,12 @@ class InputGate:
         self._received = [-1] * inputs  # the last seq received, -1: none
         self._first_lost = [-1] * inputs  # the first seq that never arrived, -1: none
         self._pending = collections.deque()  # announcements (t, seqs) not answered yet
+        self._floor = [-1] * inputs  # a reset's: messages up to this seq are the old run's, dropped
         self.gaps = 0
 
     def take(self, i, seq, stamp_ns, msg):
+        if seq <= self._floor[i]:
+            return  # the old run's, arriving after the reset
         last = self._received[i]
         if last >= 0 and seq != last + 1:
             self.gaps += seq - last - 1
@@ -68,6 +72,19 @@ class InputGate:
         self._received[i] = seq
         self._buffers[i].append((seq, stamp_ns, msg))
         self._complete()
+
+    def restart(self, seqs):
+        """The run starts over (the clock's reset): every message up to seqs (each input's last of the old run)
+        is dropped, those held and those still on their way, and nothing announced before is answered."""
+        self._pending.clear()
+        for i, s in enumerate(seqs):
+            self._floor[i] = max(self._floor[i], s)
+            buf = self._buffers[i]
+            while buf and buf[0][0] <= s:
+                buf.popleft()
+            if 0 <= self._first_lost[i] <= s:
+                self._first_lost[i] = -1
+            self._received[i] = max(self._received[i], s)
 
     def announce(self, t, seqs):
         self._pending.append((t, list(seqs)))
@@ -123,6 +140,7 @@ class Participant:
         self._inputs = []     # [topic, callback, subscriber]
         self._outputs = []
         self._step = None
+        self._reset = None
         self._events = queue.Queue()
         self._gate = None
         self._thread = None
@@ -148,6 +166,11 @@ class Participant:
 
     def on_step(self, callback):
         self._step = callback
+
+    def on_reset(self, callback):
+        """callback(t0): the simulation was reset (sim_clock/reset) and starts over at t0 (s): the node forgets
+        what it knew of the old run. Called on the helper's thread, before any message of the new run."""
+        self._reset = callback
 
     def _ready(self, manager):
         """This side's links are up: the manager subscribes to the answers and outputs, the inputs and the
@@ -196,6 +219,10 @@ class Participant:
             if event[0] == "msg":
                 m = event[2]
                 self._gate.take(event[1], m.header.seq, m.header.stamp.to_nsec(), m)
+            elif event[1].restart:
+                self._gate.restart(event[1].seqs)
+                if self._reset:
+                    self._reset(event[1].t)
             else:
                 self._gate.announce(event[1].t, event[1].seqs)
 

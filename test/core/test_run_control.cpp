@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <optional>
 #include <thread>
 
 #include "romeo/core/common/config_check.h"
@@ -34,20 +35,43 @@ public:
       {
         const bool holds = control_.decide(k);
         completed_ = k;  // tick k is done (what a vehicle would publish at k is out)
-        if (holds && !control_.hold(k, stop_))
+        const RunControl::Release r = holds ? control_.hold(k, stop_) : RunControl::Release::Run;
+        if (r == RunControl::Release::Stop)
           return;
+        if (r == RunControl::Release::Reset)
+        {
+          // The simulation's components are rebuilt here; the new run counts its ticks from 0.
+          seed_ = control_.resetSeed();
+          ++runs_;
+          completed_ = -1;
+          k = -1;
+          control_.restarted(problems_);
+        }
         std::this_thread::sleep_for(std::chrono::microseconds(100));
       }
     });
   }
   std::int64_t completed() const { return completed_; }
+  int runs() const { return runs_; }
+  std::optional<std::uint64_t> seed() const { return seed_; }
+  void failRestartWith(const std::string& problems) { problems_ = problems; }
 
 private:
   RunControl& control_;
   std::atomic<bool> stop_{ false };
   std::atomic<std::int64_t> completed_{ -1 };
+  std::atomic<int> runs_{ 0 };
+  std::optional<std::uint64_t> seed_;  // written by the clock thread before restarted(), read after reset()
+  std::string problems_;
   std::thread thread_;
 };
+
+RunControlConfig shortTimeout()
+{
+  RunControlConfig c;
+  c.control_timeout = 2.0;  // wall s: a request that never completes fails the test instead of hanging it
+  return c;
+}
 
 /// Polls pred (called until it returns true, never after) for up to 5 s of wall time.
 template <typename Pred>
@@ -242,7 +266,7 @@ TEST(RunControl, ShutdownWakesTheClockAndTheRequests)
   std::thread asker([&] { a = control.pause(); });
   // The clock ticks on until the pause is in: it holds after the next tick decided.
   EXPECT_TRUE(eventually([&] { return control.decide(++k); }));
-  std::thread clock([&] { released = control.hold(k, stop); });
+  std::thread clock([&] { released = control.hold(k, stop) == RunControl::Release::Run; });
   EXPECT_TRUE(eventually([&] { return control.held(); }));
   asker.join();
   EXPECT_TRUE(a.ok);
@@ -251,6 +275,54 @@ TEST(RunControl, ShutdownWakesTheClockAndTheRequests)
   clock.join();
   EXPECT_FALSE(released);
   EXPECT_FALSE(control.step(3).ok);
+}
+
+TEST(RunControl, ResetOfARunningClockStartsOverAndHoldsAtItsFirstTick)
+{
+  RunControl control(shortTimeout());
+  FakeClock clock(control);
+  ASSERT_TRUE(eventually([&] { return clock.completed() > 20; }));
+  const RunControl::Answer a = control.reset(std::uint64_t{ 42 });
+  ASSERT_TRUE(a.ok) << a.message;
+  EXPECT_EQ(a.held, 0);
+  EXPECT_EQ(clock.runs(), 1);
+  ASSERT_TRUE(clock.seed().has_value());
+  EXPECT_EQ(*clock.seed(), 42u);
+  // Held at the new run's tick 0: nothing after it went out, and it stays so.
+  EXPECT_TRUE(control.held());
+  EXPECT_EQ(clock.completed(), 0);
+  // step counts from the new run's tick 0.
+  const RunControl::Answer s = control.step(5);
+  ASSERT_TRUE(s.ok) << s.message;
+  EXPECT_EQ(s.from, 0);
+  EXPECT_EQ(s.held, 5);
+  EXPECT_EQ(clock.completed(), 5);
+}
+
+TEST(RunControl, ResetOfAPausedClockWithoutASeedKeepsTheSeedInForce)
+{
+  RunControl control(shortTimeout());
+  FakeClock clock(control);
+  ASSERT_TRUE(control.step(30).ok);
+  const RunControl::Answer a = control.reset(std::nullopt);
+  ASSERT_TRUE(a.ok) << a.message;
+  EXPECT_EQ(clock.runs(), 1);
+  EXPECT_FALSE(clock.seed().has_value());
+  EXPECT_EQ(clock.completed(), 0);
+  // A resume lets the new run go on.
+  control.resume();
+  EXPECT_TRUE(eventually([&] { return clock.completed() > 10; }));
+}
+
+TEST(RunControl, AResetThatCouldNotRebuildEverythingSaysWhat)
+{
+  RunControl control(shortTimeout());
+  FakeClock clock(control);
+  clock.failRestartWith("/romeo1/laser: world file gone");
+  const RunControl::Answer a = control.reset(std::uint64_t{ 1 });
+  EXPECT_FALSE(a.ok);
+  EXPECT_NE(a.message.find("/romeo1/laser: world file gone"), std::string::npos) << a.message;
+  EXPECT_EQ(clock.runs(), 1);
 }
 
 TEST(RunControlConfig, RejectsANonPositiveTimeoutNamingIt)

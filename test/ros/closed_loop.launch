@@ -15,13 +15,14 @@
   <arg name="all_sensors" default="false"/>
   <arg name="stats" default=""/>
   <arg name="stall_report" default="1.0"/>
+  <arg name="seed" default="3"/>              <!-- base seed of the simulation -->
 
   <include file="$(find romeo)/launch/sim.launch">
     <arg name="use_sim_time" value="true"/>
     <arg name="real_time_factor" value="$(arg real_time_factor)"/>
     <arg name="autostart" value="false"/>
     <arg name="world_markers" value="false"/>
-    <arg name="seed" value="3"/>
+    <arg name="seed" value="$(arg seed)"/>
     <arg name="diagnostic_period" value="0"/>
     <arg name="participants" value="$(arg participants)"/>
     <arg name="wait_for_topics" value="$(arg wait_for_topics)"/>

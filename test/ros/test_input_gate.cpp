@@ -115,5 +115,29 @@ TEST(InputGate, WaitsForEverythingAnnouncedAndNamesGaps)
   EXPECT_EQ(seen.size(), 3u);
 }
 
+TEST(InputGate, ARestartDropsTheOldRunHeldOrLate)
+{
+  // The clock's reset (LockstepInputs.restart): the old run ended with seq 3 of input 0 and 1 of input 1; 2 and
+  // 3 of input 0 were never handed over, and 1 of input 1 is still on its way.
+  std::vector<std::string> seen;
+  InputGate gate(2, [&](double t) { seen.push_back("step " + std::to_string(t)); });
+  auto take = [&](std::size_t i, std::uint32_t seq, std::uint64_t ns, const std::string& name) {
+    gate.take(i, seq, ns, [&seen, name] { seen.push_back(name); });
+  };
+  for (std::uint32_t k = 0; k < 4; ++k)
+    take(0, k, 1000000000ull + 50000000ull * k, "0/" + std::to_string(k));
+  take(1, 0, 1000000000ull, "1/0");
+  gate.announce(1.05, { 1, 0 });
+  gate.announce(1.10, { 2, 1 });  // waits for input 1's seq 1, which the restart overtakes
+  EXPECT_EQ(seen, (std::vector<std::string>{ "0/0", "1/0", "0/1", "step 1.050000" }));
+  gate.restart({ 3, 1 });
+  take(1, 1, 1100000000ull, "1/1 old");  // late: the old run's
+  take(0, 4, 1000000000ull, "0/4");      // the new run's, from 1.0 s again
+  take(1, 2, 1000000000ull, "1/2");
+  gate.announce(1.0, { 4, 2 });
+  EXPECT_EQ(seen, (std::vector<std::string>{ "0/0", "1/0", "0/1", "step 1.050000", "0/4", "1/2", "step 1.000000" }));
+  EXPECT_EQ(gate.gaps(), 0u);
+}
+
 }  // namespace
 }  // namespace romeo

@@ -73,6 +73,33 @@ class Gate(unittest.TestCase):
         gate.take(1, 1, 1040000000, "1/1")
         self.assertEqual(seen, ["0/0", "0/1", "step 1.0"])
 
+    def test_a_restart_drops_the_old_run_held_or_late(self):
+        # The clock's reset (LockstepInputs.restart): the old run ended with seq 3 of input 0 and 1 of input 1;
+        # 2 and 3 of input 0 were never announced (held), and 1 of input 1 is still on its way.
+        seen = []
+        gate = InputGate(2, lambda i, msg: seen.append(msg), lambda t: seen.append("step %.2f" % t))
+        for seq in range(4):
+            gate.take(0, seq, 1000000000 + 50000000 * seq, "0/%d" % seq)
+        gate.take(1, 0, 1000000000, "1/0")
+        gate.announce(1.05, [1, 0])
+        gate.announce(1.10, [2, 0])  # not answered: everything up to 2 is in, but the restart comes first
+        self.assertEqual(seen, ["0/0", "1/0", "0/1", "step 1.05", "0/2", "step 1.10"])
+        del seen[:]
+        gate = InputGate(2, lambda i, msg: seen.append(msg), lambda t: seen.append("step %.2f" % t))
+        for seq in range(4):
+            gate.take(0, seq, 1000000000 + 50000000 * seq, "0/%d" % seq)
+        gate.take(1, 0, 1000000000, "1/0")
+        gate.announce(1.05, [1, 0])
+        gate.announce(1.10, [2, 1])  # waits for input 1's seq 1, which the restart overtakes
+        self.assertEqual(seen, ["0/0", "1/0", "0/1", "step 1.05"])
+        gate.restart([3, 1])
+        gate.take(1, 1, 1100000000, "1/1 old")  # late: the old run's
+        gate.take(0, 4, 1000000000, "0/4")      # the new run's, from 1.0 s again
+        gate.take(1, 2, 1000000000, "1/2")
+        gate.announce(1.0, [4, 2])
+        self.assertEqual(seen, ["0/0", "1/0", "0/1", "step 1.05", "0/4", "1/2", "step 1.00"])
+        self.assertEqual(gate.gaps, 0)
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])

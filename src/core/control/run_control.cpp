@@ -23,10 +23,10 @@ bool RunControl::decide(std::int64_t k)
   decided_ = k;
   progress_at_ = SteadyClock::now();
   changed_.notify_all();
-  return k >= stop_at_;
+  return k >= stop_at_ || reset_asked_;
 }
 
-bool RunControl::hold(std::int64_t k, const std::atomic<bool>& stop)
+RunControl::Release RunControl::hold(std::int64_t k, const std::atomic<bool>& stop)
 {
   std::unique_lock<std::mutex> lock(mutex_);
   held_ = true;
@@ -34,13 +34,78 @@ bool RunControl::hold(std::int64_t k, const std::atomic<bool>& stop)
   progress_at_ = SteadyClock::now();
   changed_.notify_all();
   // A resume that came between decide(k) and here releases the clock at once.
-  while (stop_at_ <= k && !shutdown_ && !stop)
+  while ((stop_at_ <= k || reset_asked_) && !shutdown_ && !stop)
+  {
+    if (reset_asked_)
+      return Release::Reset;  // still held: restarted() ends the hold
     changed_.wait_for(lock, std::chrono::milliseconds(50));
+  }
   held_ = false;
   // The clock leaves the hold now: a request's wait for progress starts here, not at the hold.
   progress_at_ = SteadyClock::now();
   changed_.notify_all();
-  return !shutdown_ && !stop;
+  return shutdown_ || stop ? Release::Stop : Release::Run;
+}
+
+std::optional<std::uint64_t> RunControl::resetSeed() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return reset_seed_;
+}
+
+void RunControl::restarted(const std::string& problems)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  reset_asked_ = false;
+  reset_problems_ = problems;
+  ++runs_;
+  held_ = false;
+  held_at_ = -1;
+  decided_ = -1;
+  stop_at_ = 0;  // the new run holds once its first tick is complete
+  progress_at_ = SteadyClock::now();
+  changed_.notify_all();
+}
+
+RunControl::Answer RunControl::reset(const std::optional<std::uint64_t>& seed)
+{
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::uint64_t run = runs_;
+  reset_asked_ = true;
+  reset_seed_ = seed;
+  changed_.notify_all();
+  Answer a;
+  const auto timeout = std::chrono::duration_cast<SteadyClock::duration>(
+      std::chrono::duration<double>(config_.control_timeout));
+  const auto asked = SteadyClock::now();
+  while (true)
+  {
+    if (shutdown_)
+    {
+      a.message = "the clock is shutting down";
+      return a;
+    }
+    if (runs_ > run && held_ && held_at_ == 0)
+    {
+      a.ok = reset_problems_.empty();
+      a.held = 0;
+      a.message = a.ok ? "started over" : "started over, but " + reset_problems_;
+      return a;
+    }
+    if (runs_ > run && stop_at_ != 0)
+    {
+      a.message = "started over, but superseded before the new run's first tick held";
+      return a;
+    }
+    if (SteadyClock::now() - std::max(progress_at_, asked) > timeout)
+    {
+      a.message = "the clock has made no progress for " + std::to_string(config_.control_timeout) +
+                  " s (control_timeout; time not started yet, or held by a member of the lockstep: its hold report "
+                  "names it); the reset stays requested";
+      return a;
+    }
+    changed_.wait_for(lock, std::chrono::milliseconds(50));
+  }
 }
 
 std::int64_t RunControl::nextHoldableLocked() const

@@ -280,6 +280,27 @@ void StepBarrier::start(double t0)
   recountLocked();
 }
 
+void StepBarrier::restart(double t0)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  time_ = t0;
+  running_ = false;
+  late_.clear();
+  for (Member& m : members_)
+  {
+    if (!m.present)
+      continue;
+    m.outstanding.clear();
+    m.handed_t = -1.0;
+    m.begun_t = -1.0;
+    if (m.role == Role::Periodic || m.role == Role::External)
+      m.next_k = static_cast<std::int64_t>(std::ceil(t0 / m.period - 1e-9));
+    m.progress = m.role == Role::External ? -std::numeric_limits<double>::infinity() : t0;
+  }
+  target_t_ = t0;
+  recountLocked();
+}
+
 double StepBarrier::time() const
 {
   std::lock_guard<std::mutex> lock(mutex_);

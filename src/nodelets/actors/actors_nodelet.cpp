@@ -4,7 +4,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/actors/actors.h"
 #include "romeo/ros/common/manager_context.h"
 
@@ -15,12 +15,13 @@ class ActorsNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       return std::make_unique<Actors>(getPrivateNodeHandle(), managerContext(), readActorsConfig(getPrivateNodeHandle()),
                                       getName());
     });
   }
   std::unique_ptr<Actors> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

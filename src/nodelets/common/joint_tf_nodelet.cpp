@@ -6,7 +6,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/common/joint_tf.h"
 
 namespace romeo
@@ -16,7 +17,7 @@ class JointTfNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       std::string key, xml;
       if (!pnh.searchParam("robot_description", key) || !pnh.getParam(key, xml))
@@ -25,6 +26,7 @@ class JointTfNodelet : public nodelet::Nodelet
     });
   }
   std::unique_ptr<JointTf> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

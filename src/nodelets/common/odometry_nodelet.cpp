@@ -4,7 +4,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/common/odometry_publisher.h"
 
@@ -15,13 +15,14 @@ class OdometryNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       return std::make_unique<OdometryPublisher>(getNodeHandle(), readOdometryPublisherConfig(getPrivateNodeHandle()),
                                                  RobotFrames::read(getPrivateNodeHandle()), managerContext().barrier,
                                                  getName());
     });
   }
   std::unique_ptr<OdometryPublisher> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

@@ -4,7 +4,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/display/path_recorder.h"
 
@@ -15,11 +15,12 @@ class PathRecorderNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       return std::make_unique<PathRecorder>(getNodeHandle(), managerContext(), readPathRecorderConfig(getPrivateNodeHandle()));
     });
   }
   std::unique_ptr<PathRecorder> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

@@ -4,7 +4,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/command_player.h"
 #include "romeo/ros/common/params.h"
@@ -16,7 +16,7 @@ class CommandPlayerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       int robot_id = 0;
       readParam(pnh, "robot_id", robot_id);
@@ -24,6 +24,7 @@ class CommandPlayerNodelet : public nodelet::Nodelet
     });
   }
   std::unique_ptr<CommandPlayer> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

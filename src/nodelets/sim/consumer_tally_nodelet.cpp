@@ -5,7 +5,8 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "romeo/core/common/config_check.h"
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/consumer_tally_node.h"
 #include "romeo/ros/common/params.h"
 
@@ -16,7 +17,7 @@ class ConsumerTallyNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       int vehicles = 0;
       readParam(getPrivateNodeHandle(), "vehicles", vehicles);
       if (vehicles < 0)
@@ -25,6 +26,7 @@ class ConsumerTallyNodelet : public nodelet::Nodelet
     });
   }
   std::unique_ptr<FleetTallyPublisher> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

@@ -4,7 +4,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/gps_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
@@ -16,7 +16,7 @@ class GpsSimulatorNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const GpsSimulatorConfig config = readGpsSimulatorConfig(getPrivateNodeHandle());
       return std::make_unique<GpsSimulator>(getNodeHandle(), managerContext(), config,
                                             readMount(getNodeHandle(), "base_link", config.link),
@@ -25,6 +25,7 @@ class GpsSimulatorNodelet : public nodelet::Nodelet
     });
   }
   std::unique_ptr<GpsSimulator> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

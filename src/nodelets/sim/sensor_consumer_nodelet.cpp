@@ -5,7 +5,8 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
+#include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/common/numbered_publisher.h"
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/sim/sensor_consumer.h"
@@ -17,7 +18,7 @@ class SensorConsumerNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       // As many sonars as the vehicle's sonar simulator has, unless told.
       int sonars = 8, queue_size = 10000;  // falls behind, catches up: nothing lost
       readParam(getNodeHandle(), "sonar/count", sonars);
@@ -32,6 +33,7 @@ class SensorConsumerNodelet : public nodelet::Nodelet
   }
   NumberedPublisher pub_;
   std::unique_ptr<SensorConsumer> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

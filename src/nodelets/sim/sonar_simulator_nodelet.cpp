@@ -6,7 +6,7 @@
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include "romeo/nodelets/start_component.h"
+#include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/sonar_simulator.h"
 #include "romeo/ros/common/urdf_mount.h"
@@ -18,7 +18,7 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
 {
   void onInit() override
   {
-    startComponent(getName(), impl_, [this] {
+    reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SonarSimConfig config = readSonarSimConfig(pnh);
       std::vector<Eigen::Isometry3d> mounts;
@@ -30,6 +30,7 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
     });
   }
   std::unique_ptr<SonarSimulator> impl_;
+  ResetRegistration reset_;  // after impl_: goes first
 };
 
 }  // namespace romeo

@@ -145,8 +145,22 @@ bool ParamBatch::covers(const std::string& key) const
          key[ns_.size()] == '/';
 }
 
+void ParamBatch::set(const std::string& name, const XmlRpcValue& value)
+{
+  overrides_[name] = value;
+}
+
 bool ParamBatch::lookup(const std::string& key, XmlRpcValue& value)
 {
+  if (!overrides_.empty())
+  {
+    const auto it = overrides_.find(key.substr(std::min(key.size(), ns_.size() + 1)));
+    if (it != overrides_.end())
+    {
+      value = it->second;
+      return true;
+    }
+  }
   if (!fetched_)
   {
     if (!ros::param::get(ns_, tree_))

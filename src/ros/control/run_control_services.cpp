@@ -1,6 +1,8 @@
 #include "romeo/ros/control/run_control_services.h"
 
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "romeo/ros/common/params.h"
 
@@ -16,13 +18,14 @@ RunControlConfig readRunControlConfig(const ros::NodeHandle& pnh)
 }
 
 RunControlServices::RunControlServices(ros::NodeHandle pnh, RunControl& control, double start_time, double step,
-                                       const std::string& log_name)
-  : control_(control), start_time_(start_time), step_(step), log_name_(log_name)
+                                       const std::string& log_name, const std::string& no_reset)
+  : control_(control), start_time_(start_time), step_(step), log_name_(log_name), no_reset_(no_reset)
 {
   pnh.setCallbackQueue(&queue_);
   pause_srv_ = pnh.advertiseService("pause", &RunControlServices::pauseCb, this);
   resume_srv_ = pnh.advertiseService("resume", &RunControlServices::resumeCb, this);
   step_srv_ = pnh.advertiseService("step", &RunControlServices::stepCb, this);
+  reset_srv_ = pnh.advertiseService("reset", &RunControlServices::resetCb, this);
   // Two threads: a resume must be served while a pause or a step waits for its hold.
   spinner_ = std::make_unique<ros::AsyncSpinner>(2, &queue_);
   spinner_->start();
@@ -80,6 +83,35 @@ bool RunControlServices::stepCb(StepSimulation::Request& req, StepSimulation::Re
   }
   else
     ROS_WARN("[%s] step %u: %s", log_name_.c_str(), req.steps, a.message.c_str());
+  return true;
+}
+
+bool RunControlServices::resetCb(ResetSimulation::Request& req, ResetSimulation::Response& res)
+{
+  if (!no_reset_.empty())
+  {
+    res.message = no_reset_;
+    ROS_WARN("[%s] reset: %s", log_name_.c_str(), res.message.c_str());
+    return true;
+  }
+  if (req.use_seed && req.seed > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))
+  {
+    res.message = "seed must be 0 .. 2147483647 (a ROS int parameter, as the launch's seed), got " + std::to_string(req.seed);
+    ROS_WARN("[%s] reset: %s", log_name_.c_str(), res.message.c_str());
+    return true;
+  }
+  const RunControl::Answer a = control_.reset(req.use_seed ? std::optional<std::uint64_t>(req.seed) : std::nullopt);
+  res.success = a.ok;
+  if (a.held >= 0)
+    res.held_at = tickTime(a.held);
+  char at[96];
+  std::snprintf(at, sizeof at, "; held at %.6f s", res.held_at.toSec());
+  res.message = a.held >= 0 ? a.message + at : a.message;
+  if (a.ok)
+    ROS_INFO("[%s] reset%s: %s", log_name_.c_str(), req.use_seed ? (" (seed " + std::to_string(req.seed) + ")").c_str() : "",
+             res.message.c_str());
+  else
+    ROS_WARN("[%s] reset: %s", log_name_.c_str(), res.message.c_str());
   return true;
 }
 

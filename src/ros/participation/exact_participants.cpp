@@ -331,6 +331,53 @@ void ExactParticipants::announce(double t, const std::atomic<bool>& stop)
     for (const std::string& in : p->inputs)
       msg->seqs.push_back(last_seq_[in]);
     p->announce.publish(msg);
+    ++p->announced;
+  }
+}
+
+void ExactParticipants::drain(double timeout, const std::atomic<bool>& stop)
+{
+  const auto since = JoinClock::now();
+  while (!stop)
+  {
+    std::string open;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (auto& kv : participants_)
+        if (kv.second->member >= 0 && kv.second->answered < kv.second->announced)
+          open += (open.empty() ? "'" : ", '") + kv.first + "'";
+    }
+    if (open.empty())
+      return;
+    if (std::chrono::duration<double>(JoinClock::now() - since).count() >= timeout)
+    {
+      ROS_WARN("[%s] reset: exact participant(s) %s did not answer all they were told of the old run within %.0f s: "
+               "a late command of theirs may reach the new run, which then may not replay",
+               log_name_.c_str(), open.c_str(), timeout);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+void ExactParticipants::restart(double t0)
+{
+  tap_queue_.callAvailable(ros::WallDuration());  // the taps' last numbers of the old run
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (auto& kv : participants_)
+  {
+    Participant& p = *kv.second;
+    if (p.member < 0)
+      continue;
+    p.pending.clear();
+    p.answered = p.announced = 0;
+    p.joined_at = t0;
+    auto msg = boost::make_shared<LockstepInputs>();
+    msg->t = t0;
+    msg->restart = true;
+    for (const std::string& in : p.inputs)
+      msg->seqs.push_back(last_seq_[in]);
+    p.announce.publish(msg);
   }
 }
 

@@ -73,7 +73,7 @@ CollisionMonitor::CollisionMonitor(ros::NodeHandle nh, ManagerContext& context, 
   collision_pub_ = NumberedPublisher::advertise<romeo::Collision>(nh, "collision", 100);
   clearance_pub_ = NumberedPublisher::advertise<romeo::Clearance>(nh, "clearance", 100);
   marker_pub_ = nh.advertise<visualization_msgs::MarkerArray>("collision_markers", 1, true);
-  clear_srv_ = nh.advertiseService("clear_collision", &CollisionMonitor::clearCb, this);
+  clear_srv_ = TakenOverService::advertise(nh, "clear_collision", &CollisionMonitor::clearCb, this);
   diagnostics.add("collision", [this](DiagnosticStatus& s) { status(s); });
 }
 
@@ -81,6 +81,11 @@ void CollisionMonitor::step(VehicleModel& model, const DriveReference& reference
 {
   for (const ContactEvent& e : collider_->step(model, reference, stamp.toSec() - dt, dt))
     report(e);
+}
+
+void CollisionMonitor::teleported()
+{
+  collider_->clearLatch();
 }
 
 void CollisionMonitor::control(const VehicleState& state, const ros::Time& stamp)

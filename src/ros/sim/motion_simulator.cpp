@@ -37,6 +37,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, ManagerContext& context, co
   diagnostics_.add("simulation", [this](DiagnosticStatus& s) { simulationStatus(s); });
   collision_ = std::make_unique<CollisionMonitor>(nh_, context, collision, config.vehicle, frames, log_name, robot_id,
                                                   body, diagnostics_);
+  set_pose_ = std::make_unique<SetPoseService>(nh_, teleport_, log_name);
   // The start pose, at the current time, so that sensors due before the first step have a truth.
   postTruth(now());
   // Outgoing queues hold about a second: a subscriber in another process that stalls briefly while the
@@ -99,6 +100,11 @@ void MotionSimulator::timerCb(const ros::TimerEvent& event)
 void MotionSimulator::step(const ros::Time& stamp)
 {
   // dt is the configured step, never a clock difference, so a run replays identically.
+  if (const std::optional<TeleportRequest> pose = teleport_.take())
+  {
+    model_.setState(teleported(model_.state(), *pose));
+    collision_->teleported();
+  }
   const double distance_before = model_.state().distance;
   collision_->step(model_, input_.reference(stamp.toSec()), stamp, config_.step_period);
   wheel_spin_.advance(config_.vehicle, model_.state().distance - distance_before, model_.state().curvature);

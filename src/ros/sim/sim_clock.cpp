@@ -51,7 +51,7 @@ SimClockConfig readSimClockConfig(const ros::NodeHandle& pnh)
 
 SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockConfig& config,
                    const std::string& log_name)
-  : barrier_(context.barrier), config_(config), control_(config.control), log_name_(log_name), started_(config.autostart)
+  : context_(context), barrier_(context.barrier), config_(config), control_(config.control), log_name_(log_name), started_(config.autostart)
 {
   if (!config_.fleet.managers.empty())
     fleet_ = std::make_unique<FleetLockstep>(config_.fleet, context.fleet, ros::this_node::getName(), log_name,
@@ -65,7 +65,9 @@ SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockC
     participation_ = std::make_unique<Participation>(context, config_.participation, config_.step,
                                                      config_.fleet.join_timeout, config_.fleet.stall_report, log_name);
   if (!fleet_ || fleet_->isClock())
-    services_ = std::make_unique<RunControlServices>(pnh, control_, config_.start_time, config_.step, log_name);
+    services_ = std::make_unique<RunControlServices>(
+        pnh, control_, config_.start_time, config_.step, log_name,
+        fleet_ ? "reset is not available for a fleet split over managers (docs/topics.md#run-time-control)" : "");
   else if (!config_.participation.topics.empty() || !config_.participation.participants.empty())
     ROS_WARN("[%s] wait_for_topics and participants are the fleet clock's (%s): ignored here", log_name.c_str(),
              config_.fleet.managers.front().c_str());
@@ -158,8 +160,18 @@ void SimClock::run()
       participation_->dispatched(t, stop_);
     if (holds)
     {
-      if (!holdAfter(k, t))
+      const RunControl::Release release = holdAfter(k, t);
+      if (release == RunControl::Release::Stop)
         break;
+      if (release == RunControl::Release::Reset)
+      {
+        // The new run starts as the first did: time at start_time, every member having completed it, the
+        // sensors' times from it on handed out by the next pass of this loop (tick 0: no step).
+        startOver(tickTime(0).toSec());
+        k = 0;
+        wall_start = WallClock::now();
+        continue;
+      }
       // Paced from the release: a held clock does not catch up the wall time it was held for.
       wall_start = WallClock::now() - std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(
                                           config_.real_time_factor > 0.0 ? config_.step * k / config_.real_time_factor : 0.0));
@@ -178,19 +190,44 @@ void SimClock::run()
   }
 }
 
-bool SimClock::holdAfter(std::int64_t k, double t)
+RunControl::Release SimClock::holdAfter(std::int64_t k, double t)
 {
   if (fleet_ && !fleet_->isClock())
-    return fleet_->waitRelease(t, stop_);
+    return fleet_->waitRelease(t, stop_) ? RunControl::Release::Run : RunControl::Release::Stop;
   // What t caused in this manager (sensor casts, odometry, consumers) is published before the pause answers.
   while (!stop_ && !barrier_.waitIdle(0.1))
   {
   }
-  if (!control_.hold(k, stop_))
-    return false;
-  if (fleet_)
+  const RunControl::Release release = control_.hold(k, stop_);
+  if (release == RunControl::Release::Run && fleet_)
     fleet_->release(t);
-  return true;
+  return release;
+}
+
+void SimClock::startOver(double t0)
+{
+  // The participants answer what they were told of the old run first: nothing of theirs is then on its way
+  // to a vehicle of the new one.
+  if (participation_)
+    participation_->settle(stop_);
+  barrier_.restart(t0);
+  context_.actor_triggers.reset();  // a trigger asked in the old run does not fire in the new one
+  // Every resettable component is built anew (the vehicles post their start poses at t0), in load order.
+  const std::vector<std::string> failed = context_.resets.resetAll(control_.resetSeed());
+  std::string problems;
+  for (const std::string& f : failed)
+    problems += (problems.empty() ? "" : "; ") + f;
+  if (!problems.empty())
+    ROS_ERROR("[%s] reset: not rebuilt (they keep their state): %s", log_name_.c_str(), problems.c_str());
+  if (participation_)
+    participation_->restart(t0);
+  barrier_.setTime(t0);
+  publish(t0);
+  barrier_.start(t0);
+  const std::optional<std::uint64_t> seed = context_.resets.seed();
+  ROS_INFO("[%s] simulated time starts over at %.3f s (%zu components rebuilt, seed %s)", log_name_.c_str(), t0,
+           context_.resets.size() - failed.size(), seed ? std::to_string(*seed).c_str() : "of the launch");
+  control_.restarted(problems);
 }
 
 void SimClock::reportLateJoins()

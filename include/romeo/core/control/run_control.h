@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace romeo
@@ -43,12 +44,24 @@ public:
   explicit RunControl(const RunControlConfig& config = RunControlConfig());
 
   // --- the clock's thread ---
+  /// How a hold ends.
+  enum class Release
+  {
+    Run,    ///< resume() or step(): go on with the next tick
+    Reset,  ///< reset(): start over (resetSeed()), then restarted()
+    Stop    ///< stop or shutdown()
+  };
   /// Tick k (0, 1, 2, ... in order) is about to go out: true if the clock must hold once k is complete.
   bool decide(std::int64_t k);
   /// Tick k, which decide(k) said to hold after, is complete (everything of it published): answers the
-  /// waiting requests and waits until resume() or step() releases the clock (true) or until stop or
-  /// shutdown() (false). Polls stop every 50 ms of wall time.
-  bool hold(std::int64_t k, const std::atomic<bool>& stop);
+  /// waiting requests and waits until resume(), step() or reset() releases the clock, or until stop or
+  /// shutdown(). Polls stop every 50 ms of wall time.
+  Release hold(std::int64_t k, const std::atomic<bool>& stop);
+  /// After hold() said Reset: the seed the reset asked for (none: keep the one in force).
+  std::optional<std::uint64_t> resetSeed() const;
+  /// The clock has started over at tick 0 (problems: what did not reset, "" when everything did): it holds
+  /// once tick 0 is complete, and the reset request answers then. Ticks count from 0 again.
+  void restarted(const std::string& problems);
 
   // --- requests (any other thread) ---
   /// Holds the clock at the first tick it can (the next one decided) and waits for that hold.
@@ -57,6 +70,9 @@ public:
   Answer resume();
   /// Holds n ticks after the hold (held: the tick held at; running: the tick a pause would hold at) and waits for it.
   Answer step(std::int64_t n);
+  /// Holds the clock (as pause()), starts the run over at tick 0 (seed: the new base seed, none: the one in
+  /// force) and waits until it holds at tick 0 of the new run. Answer.held is 0.
+  Answer reset(const std::optional<std::uint64_t>& seed);
   /// Wakes every waiting request and the clock for good (the clock is going away).
   void shutdown();
 
@@ -83,6 +99,10 @@ private:
   std::int64_t held_at_ = -1;
   bool shutdown_ = false;
   SteadyClock::time_point progress_at_;  ///< wall time of the clock's last decide() or hold()
+  bool reset_asked_ = false;             ///< a reset waits for the clock's hold
+  std::optional<std::uint64_t> reset_seed_;
+  std::uint64_t runs_ = 0;               ///< restarts so far
+  std::string reset_problems_;           ///< what the last restart could not reset
 };
 
 }  // namespace romeo

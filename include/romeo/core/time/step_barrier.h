@@ -74,6 +74,11 @@ public:
   /// The clock begins at t0 (s): members that joined earlier have nothing to do before it. Members that
   /// join after this are late (lateJoins()).
   void start(double t0);
+  /// A reset (docs/topics.md#run-time-control): the clock starts over at t0 (s), as before start(). Every
+  /// member still present has completed t0 and nothing is handed out; an external participant owes its
+  /// answers again from its first time at or after t0. Members that join before the next start() (the
+  /// rebuilt components) are not late. Call while the manager is idle and the clock holds.
+  void restart(double t0);
   /// Members that joined after start(), since the last call: their streams begin at a time that depends
   /// on how long loading took, so the clock reports them.
   struct LateJoin

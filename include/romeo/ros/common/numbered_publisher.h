@@ -6,6 +6,9 @@
 // listened; so a subscriber that comes later would see numbers that depend on who listened before it
 // (STYLE.md 11). Advertised without roscpp's header flag, so roscpp leaves seq as set here; nothing else
 // changes (same topic, type, md5sum, zero-copy publishing). Messages without a header are not numbered.
+// The count is the topic's, not the publisher's: a reset (start_component.h) rebuilds the publisher, and
+// the new run's messages number on from the old run's, so that no subscriber mistakes a late message of the
+// old run for one of the new (lockstep participants drop the old run's by number).
 //
 // Publishing: ros::Publisher::publish() finds the publication by comparing its topic name with every
 // publication of the process in turn, holding a lock that every publish of the process takes
@@ -18,6 +21,7 @@
 #define ROMEO_ROS_COMMON_NUMBERED_PUBLISHER_H
 
 #include <atomic>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <typeinfo>
@@ -35,17 +39,8 @@ class NumberedPublisher
 {
 public:
   NumberedPublisher() = default;
-  NumberedPublisher(NumberedPublisher&& o) noexcept
-    : pub_(std::move(o.pub_)), publication_(std::move(o.publication_)), next_(o.next_.load())
-  {
-  }
-  NumberedPublisher& operator=(NumberedPublisher&& o) noexcept
-  {
-    pub_ = std::move(o.pub_);
-    publication_ = std::move(o.publication_);
-    next_ = o.next_.load();
-    return *this;
-  }
+  NumberedPublisher(NumberedPublisher&&) noexcept = default;
+  NumberedPublisher& operator=(NumberedPublisher&&) noexcept = default;
 
   /// Advertises topic (relative to nh) for message type M.
   template <class M>
@@ -59,6 +54,7 @@ public:
     NumberedPublisher p;
     p.pub_ = nh.advertise(ops);
     p.findPublication();
+    p.next_ = counter(p.pub_.getTopic());
     return p;
   }
 
@@ -67,7 +63,7 @@ public:
   void publish(const boost::shared_ptr<M>& msg) const
   {
     if constexpr (ros::message_traits::HasHeader<M>::value)
-      msg->header.seq = next_++;
+      msg->header.seq = (*next_)++;
     ros::Publication* p = publication_.get();
     if (!p || p->isDropped())
     {
@@ -82,7 +78,7 @@ public:
     send(*p, m, [&] { return ros::serialization::serializeMessage(*msg); });
   }
   /// A message not published because nobody subscribes: its number is used up all the same.
-  void skip() const { ++next_; }
+  void skip() const { ++*next_; }
 
   /// Subscribers of the topic (in this process and elsewhere).
   std::uint32_t getNumSubscribers() const;
@@ -90,6 +86,9 @@ public:
 
 private:
   void findPublication();
+  /// The process's count of a topic's messages: every publisher of the topic, and the one a reset builds in
+  /// place of the first, numbers on from the same count, so that a subscriber never sees a number again.
+  static std::shared_ptr<std::atomic<std::uint32_t>> counter(const std::string& topic);
   template <typename Serialize>
   static void send(ros::Publication& p, ros::SerializedMessage& m, Serialize serialize)
   {
@@ -116,7 +115,7 @@ private:
 
   ros::Publisher pub_;               ///< keeps the advertisement
   ros::PublicationPtr publication_;  ///< null: publish through pub_ (latched, or not found)
-  mutable std::atomic<std::uint32_t> next_{ 0 };
+  std::shared_ptr<std::atomic<std::uint32_t>> next_ = std::make_shared<std::atomic<std::uint32_t>>(0);
 };
 
 }  // namespace romeo

@@ -4,6 +4,7 @@
 #define ROMEO_ROS_COMMON_PARAMS_H
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,16 @@ public:
   bool lookup(const std::string& key, XmlRpc::XmlRpcValue& value);
   /// XML-RPC calls made so far (0 or 1).
   int fetches() const { return fetched_ ? 1 : 0; }
+  /// Answers the parameter `name` (relative to the namespace) with value instead of the server's: a reset
+  /// with a new seed builds a component as a launch with that `seed` would have.
+  void set(const std::string& name, const XmlRpc::XmlRpcValue& value);
 
 private:
   bool owner_ = false;
   bool fetched_ = false;
   std::string ns_;  ///< resolved, no trailing '/'
   XmlRpc::XmlRpcValue tree_;
+  std::map<std::string, XmlRpc::XmlRpcValue> overrides_;  ///< by name relative to ns_
 };
 
 /// Reads `name` from nh into value (left untouched when absent); throws ConfigError on a wrong type.

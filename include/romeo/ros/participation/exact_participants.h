@@ -56,6 +56,12 @@ public:
   /// The clock thread, after handing out the times up to t: tells each participant due at t that its
   /// inputs up to t are complete.
   void announce(double t, const std::atomic<bool>& stop);
+  /// Run control's reset, before anything is rebuilt: waits until every participant has answered every time
+  /// it was told of (and its messages are in), up to timeout (wall s; then a WARN: the new run may not replay).
+  void drain(double timeout, const std::atomic<bool>& stop);
+  /// The run has started over at t0 (s): each participant is told (LockstepInputs.restart), with the last
+  /// header.seq of each input so far, so that its helper drops what it still holds of the old run.
+  void restart(double t0);
   std::vector<ParticipantView> views() const;
   /// Whether v's node is on the master (a round trip: for reports only), what its answer waits for.
   std::string detail(const ParticipantView& v) const;
@@ -74,6 +80,7 @@ private:
     std::vector<std::uint64_t> received;  ///< per output: messages from it that reached this manager
     std::deque<LockstepAnswer::ConstPtr> pending;  ///< answers whose messages are not all in yet
     std::uint64_t answered = 0;
+    std::uint64_t announced = 0;  ///< times it was told of
     std::string waiting;  ///< what its join waits for (the last RETRY)
   };
   bool joinCb(JoinLockstep::Request& req, JoinLockstep::Response& res);

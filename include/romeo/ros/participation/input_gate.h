@@ -34,6 +34,8 @@ public:
   void take(std::size_t i, std::uint32_t seq, std::uint64_t stamp_ns, std::function<void()> deliver)
   {
     Input& in = inputs_.at(i);
+    if (static_cast<std::int64_t>(seq) <= in.floor)
+      return;  // the old run's, arriving after a reset
     if (in.received >= 0 && seq != in.received + 1)
     {
       gaps_ += seq - in.received - 1;
@@ -54,6 +56,23 @@ public:
     complete();
   }
 
+  /// The run starts over (the clock's reset): every message up to seqs[i] (each input's last of the old run)
+  /// is dropped, those held and those still on their way, and nothing announced before is answered.
+  void restart(const std::vector<std::int64_t>& seqs)
+  {
+    pending_.clear();
+    for (std::size_t i = 0; i < seqs.size() && i < inputs_.size(); ++i)
+    {
+      Input& in = inputs_[i];
+      in.floor = std::max(in.floor, seqs[i]);
+      while (!in.buffer.empty() && static_cast<std::int64_t>(in.buffer.front().seq) <= seqs[i])
+        in.buffer.pop_front();
+      if (in.first_lost >= 0 && in.first_lost <= seqs[i])
+        in.first_lost = -1;
+      in.received = std::max(in.received, seqs[i]);
+    }
+  }
+
   /// Input messages lost on the way (gaps in header.seq).
   std::uint64_t gaps() const { return gaps_; }
 
@@ -69,6 +88,7 @@ private:
     std::deque<Item> buffer;     ///< received, not yet handed out
     std::int64_t received = -1;  ///< the last seq received
     std::int64_t first_lost = -1;  ///< the first seq that never arrived (-1: none)
+    std::int64_t floor = -1;       ///< a reset's: messages up to this seq are the old run's
   };
 
   void complete()

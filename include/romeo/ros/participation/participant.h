@@ -16,6 +16,8 @@
 // step callback publishes is stamped t, and drives the vehicle from t + lag on. Callbacks run one at a time
 // on the helper's own thread. Read the time from t, not ros::Time::now() (that depends on when /clock
 // arrived). A gap in an input's header.seq (a message lost on the way) is an ERROR, and the node then waits.
+// After a reset of the simulation (sim_clock/reset) the helper drops what it holds of the old run and calls
+// the node's reset callback (onReset) first.
 #ifndef ROMEO_ROS_PARTICIPATION_PARTICIPANT_H
 #define ROMEO_ROS_PARTICIPATION_PARTICIPANT_H
 
@@ -116,6 +118,9 @@ public:
 
   /// step(t): every input message up to t has been handed to its callback; publish the answer to t.
   void onStep(std::function<void(double)> step) { step_ = std::move(step); }
+  /// reset(t0): the simulation was reset (sim_clock/reset) and starts over at t0 (s): forget the old run.
+  /// Called on the helper's thread, before any message of the new run is handed over.
+  void onReset(std::function<void(double)> reset) { reset_ = std::move(reset); }
 
   /// Joins the lockstep (before simulated time starts, for runs that replay: list the node in the clock's
   /// `participants`); false (after a FATAL saying why) if refused or not joined within timeout_s.
@@ -131,7 +136,13 @@ public:
         });
     answer_pub_ = nh_.advertise<LockstepAnswer>(name_ + "/lockstep/answer", 1000);
     announce_sub_ = nh_.subscribe<LockstepInputs>(
-        name_ + "/lockstep/inputs", 100000, [this](const LockstepInputs::ConstPtr& a) { gate_->announce(a->t, a->seqs); },
+        name_ + "/lockstep/inputs", 100000, [this](const LockstepInputs::ConstPtr& a) {
+          if (!a->restart)
+            return gate_->announce(a->t, a->seqs);
+          gate_->restart(a->seqs);
+          if (reset_)
+            reset_(a->t);
+        },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
     spinner_ = std::make_unique<ros::AsyncSpinner>(1, &queue_);
     spinner_->start();
@@ -242,7 +253,7 @@ private:
   ros::NodeHandle nh_;
   std::vector<Input> inputs_;
   std::vector<std::shared_ptr<Counted>> outputs_;
-  std::function<void(double)> step_;
+  std::function<void(double)> step_, reset_;
   ros::Publisher answer_pub_;
   ros::Subscriber announce_sub_;
   std::unique_ptr<InputGate> gate_;  ///< made by join(), once the inputs are known

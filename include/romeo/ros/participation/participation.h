@@ -45,6 +45,15 @@ public:
   bool held(double t, double lag, double held_s);
   /// The clock has handed out the times up to t: the exact participants due at t learn their inputs.
   void dispatched(double t, const std::atomic<bool>& stop) { exact_.announce(t, stop); }
+  /// Run control's reset, before anything is rebuilt: the exact participants answer what they were told of.
+  void settle(const std::atomic<bool>& stop) { exact_.drain(join_timeout_, stop); }
+  /// The run has started over at t0 (s): the exact participants are told. A topic participant is not: what
+  /// it sent for the old run and is still on its way may reach the new one (docs/topics.md#run-time-control).
+  void restart(double t0)
+  {
+    exact_.restart(t0);
+    reports_.clear();
+  }
 
 private:
   StepBarrier& barrier_;

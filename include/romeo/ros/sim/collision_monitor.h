@@ -22,6 +22,7 @@
 #include "romeo/ros/common/diagnostics.h"
 #include "romeo/ros/common/numbered_publisher.h"
 #include "romeo/ros/common/params.h"
+#include "romeo/ros/common/taken_over_service.h"
 #include "romeo/ros/common/urdf_mount.h"
 
 namespace romeo
@@ -56,6 +57,8 @@ public:
 
   /// The physics step [stamp - dt, stamp]: steps the model (with the response) and reports.
   void step(VehicleModel& model, const DriveReference& reference, const ros::Time& stamp, double dt);
+  /// The vehicle was moved (set_pose): a latch is released; a contact ends at the next step if it is over.
+  void teleported();
   /// Every control period: the clearance at stamp.
   void control(const VehicleState& state, const ros::Time& stamp);
 
@@ -72,7 +75,7 @@ private:
   std::unique_ptr<Collider> collider_;
   NumberedPublisher collision_pub_, clearance_pub_;
   ros::Publisher marker_pub_;
-  ros::ServiceServer clear_srv_;
+  TakenOverService clear_srv_;  // a reset's new monitor takes it over
   visualization_msgs::MarkerArray markers_;
   std::string world_;
 };

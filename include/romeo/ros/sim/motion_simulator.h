@@ -38,6 +38,8 @@
 #include "romeo/ros/common/params.h"
 #include "romeo/ros/common/urdf_mount.h"
 #include "romeo/ros/common/numbered_publisher.h"
+#include "romeo/core/control/teleport.h"
+#include "romeo/ros/control/set_pose_service.h"
 #include "romeo/ros/sim/collision_monitor.h"
 
 namespace romeo
@@ -100,6 +102,8 @@ private:
   ros::WallTime reported_wall_;
   Diagnostics diagnostics_;
   std::unique_ptr<CollisionMonitor> collision_;  ///< steps the model: the sweep and the response
+  PendingTeleport teleport_;                     ///< set_pose's request, taken by the next step
+  std::unique_ptr<SetPoseService> set_pose_;
 };
 
 }  // namespace romeo

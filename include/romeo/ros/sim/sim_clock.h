@@ -66,8 +66,12 @@ private:
   void reportLateJoins();
   /// Run control: tick k at t is complete and the fleet holds after it; returns when released (false:
   /// stopping). Everything of t is out when the services answer: the manager's queues are idle.
-  bool holdAfter(std::int64_t k, double t);
+  RunControl::Release holdAfter(std::int64_t k, double t);
+  /// Run control's reset, at a hold: the participants settle, every resettable component is rebuilt, time
+  /// goes back to t0 (s) and the barrier starts over there.
+  void startOver(double t0);
 
+  ManagerContext& context_;
   StepBarrier& barrier_;
   SimClockConfig config_;
   std::unique_ptr<FleetLockstep> fleet_;  ///< with `managers`
