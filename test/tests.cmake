@@ -17,6 +17,7 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_participation_config.cpp
   test/core/test_reset.cpp
   test/core/test_run_control.cpp
+  test/core/test_teleport.cpp
   test/core/test_registry_index.cpp
   test/core/test_step_barrier.cpp
   test/core/test_step_barrier_external.cpp

@@ -213,7 +213,10 @@ void SimClock::startOver(double t0)
   barrier_.restart(t0);
   context_.actor_triggers.reset();  // a trigger asked in the old run does not fire in the new one
   // Every resettable component is built anew (the vehicles post their start poses at t0), in load order.
+  const auto rebuild_start = std::chrono::steady_clock::now();
   const std::vector<std::string> failed = context_.resets.resetAll(control_.resetSeed());
+  const double rebuild_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rebuild_start).count();
   std::string problems;
   for (const std::string& f : failed)
     problems += (problems.empty() ? "" : "; ") + f;
@@ -225,8 +228,9 @@ void SimClock::startOver(double t0)
   publish(t0);
   barrier_.start(t0);
   const std::optional<std::uint64_t> seed = context_.resets.seed();
-  ROS_INFO("[%s] simulated time starts over at %.3f s (%zu components rebuilt, seed %s)", log_name_.c_str(), t0,
-           context_.resets.size() - failed.size(), seed ? std::to_string(*seed).c_str() : "of the launch");
+  ROS_INFO("[%s] simulated time starts over at %.3f s (%zu components rebuilt in %.0f ms of wall time, seed %s)",
+           log_name_.c_str(), t0, context_.resets.size() - failed.size(), rebuild_ms,
+           seed ? std::to_string(*seed).c_str() : "of the launch");
   control_.restarted(problems);
 }
 
