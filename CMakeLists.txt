@@ -111,6 +111,10 @@ add_library(romeo_core
   # participation: nodes outside the simulation in its lockstep (configuration, command delays)
   src/core/participation/command_delays.cpp
   src/core/participation/participation_config.cpp
+  # guidance: the example path follower's pure pursuit and laser safety stop (path_follower)
+  src/core/guidance/path.cpp
+  src/core/guidance/pure_pursuit.cpp
+  src/core/guidance/safety_stop.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection, capture and replay (POSIX)
   src/core/serial/backoff.cpp
   src/core/serial/emulated_port.cpp

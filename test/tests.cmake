@@ -8,6 +8,9 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_consumer_tally.cpp
   test/core/test_dcx_sensor.cpp
   test/core/test_fleet_time.cpp
+  test/core/test_guidance_path.cpp
+  test/core/test_pure_pursuit.cpp
+  test/core/test_safety_stop.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_log_throttle.cpp
