@@ -113,6 +113,7 @@ add_library(romeo_core
   src/core/participation/participation_config.cpp
   # guidance: the example path follower's pure pursuit and laser safety stop (path_follower)
   src/core/guidance/path.cpp
+  src/core/guidance/path_follower_config.cpp
   src/core/guidance/pure_pursuit.cpp
   src/core/guidance/safety_stop.cpp
   # serial lines: ports, pseudo-terminals, pacing, reconnection, capture and replay (POSIX)
@@ -307,6 +308,15 @@ target_include_directories(lockstep_guidance_cpp PRIVATE include ${catkin_INCLUD
 add_dependencies(lockstep_guidance_cpp ${PROJECT_NAME}_generate_messages_cpp)
 target_compile_options(lockstep_guidance_cpp PRIVATE ${ROMEO_WARNINGS})
 
+# The example guidance (`rosrun romeo path_follower`, launch/path_follower.launch): its own process in the
+# lockstep, as a user's guidance is; built from the core and the header-only participation helper, not from
+# the simulator's romeo_ros.
+add_executable(path_follower src/path_follower.cpp src/ros/guidance/path_follower.cpp src/ros/guidance/stamped_tf.cpp)
+target_link_libraries(path_follower romeo_core ${catkin_LIBRARIES})
+target_include_directories(path_follower PRIVATE include ${catkin_INCLUDE_DIRS})
+add_dependencies(path_follower ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(path_follower PRIVATE ${ROMEO_WARNINGS})
+
 # Keyboard teleop (`rosrun romeo teleop`): the terminal handling lives with the program, not in a library.
 add_executable(teleop src/teleop/teleop.cpp src/teleop/raw_terminal.cpp)
 target_link_libraries(teleop romeo_ros)
@@ -350,7 +360,7 @@ install(TARGETS romeo_core romeo_ros romeo_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS ham_simulator fleet_manager sensor_consumer lockstep_guidance_cpp teleop scene_to_bt occupancy_to_bt
+install(TARGETS ham_simulator fleet_manager sensor_consumer lockstep_guidance_cpp path_follower teleop scene_to_bt occupancy_to_bt
   caster_benchmark collision_benchmark
   nmea_fix_dump capture_info
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

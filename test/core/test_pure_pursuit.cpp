@@ -22,6 +22,7 @@ PurePursuitConfig config()
   c.max_lateral_acceleration = 1.0;
   c.braking_deceleration = 0.5;
   c.goal_tolerance = 0.2;
+  c.speed_lag = 0.5;
   return c;
 }
 const Polyline kStraight({ { 0, 0 }, { 100, 0 } });
@@ -107,8 +108,10 @@ TEST(PurePursuit, DeceleratesToZeroAtTheEnd)
 {
   PurePursuit f(config());
   f.setPath(Polyline({ { 0, 0 }, { 10, 0 } }));
-  // 10 - 0.2 - 8 = 1.8 m left: sqrt(2 * 0.5 * 1.8) = 1.342 m/s.
-  EXPECT_NEAR(f.command({ 8.0, 0.0, 0.0 }, 1.0).speed, std::sqrt(1.8), 1e-12);
+  // 10 - 0.2 - 8 = 1.8 m left, less the 0.5 s lag at 1 m/s: sqrt(2 * 0.5 * 1.3) = 1.140 m/s; at 2 m/s
+  // sqrt(0.8).
+  EXPECT_NEAR(f.command({ 8.0, 0.0, 0.0 }, 1.0).speed, std::sqrt(1.3), 1e-12);
+  EXPECT_NEAR(f.command({ 8.0, 0.0, 0.0 }, -2.0).speed, std::sqrt(0.8), 1e-12);
   const PursuitCommand end = f.command({ 9.85, 0.0, 0.0 }, 0.3);
   EXPECT_TRUE(end.done);
   EXPECT_EQ(end.speed, 0.0);

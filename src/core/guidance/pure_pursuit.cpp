@@ -21,6 +21,7 @@ void PurePursuitConfig::validate() const
   requirePositive("max_lateral_acceleration", max_lateral_acceleration);
   requirePositive("braking_deceleration", braking_deceleration);
   requireNonNegative("goal_tolerance", goal_tolerance);
+  requireNonNegative("speed_lag", speed_lag);
   requirePositive("search_window", search_window);
 }
 
@@ -32,7 +33,7 @@ void PurePursuit::setPath(const Polyline& path)
   reset();
 }
 
-double PurePursuit::speedLimit(double s, double gamma) const
+double PurePursuit::speedLimit(double s, double gamma, double measured) const
 {
   const double a_lat = config_.max_lateral_acceleration, a_b = config_.braking_deceleration;
   double v = config_.max_speed;
@@ -47,7 +48,7 @@ double PurePursuit::speedLimit(double s, double gamma) const
     const double v_i = std::sqrt(a_lat / k);
     v = std::min(v, std::sqrt(v_i * v_i + 2.0 * a_b * (path_.sAt(i) - s)));
   }
-  const double left = path_.length() - config_.goal_tolerance - s;
+  const double left = path_.length() - config_.goal_tolerance - s - config_.speed_lag * std::fabs(measured);
   return std::min(v, std::sqrt(2.0 * a_b * std::max(0.0, left)));
 }
 
@@ -79,7 +80,7 @@ PursuitCommand PurePursuit::command(const Pose2& pose, double speed)
   const double l2 = fx * fx + fy * fy;
   const double gamma = l2 > 0.0 ? 2.0 * fy / l2 : 0.0;
   c.curvature = std::clamp(gamma, -config_.max_curvature, config_.max_curvature);
-  c.speed = speedLimit(progress_, c.curvature);
+  c.speed = speedLimit(progress_, c.curvature, speed);
   last_curvature_ = c.curvature;
   return c;
 }

@@ -7,9 +7,11 @@
 //   gamma = 2 sin(alpha) / l, alpha the goal's bearing in the vehicle's frame, l its distance (= L_d on
 //           the path), limited to +-max_curvature
 //   v     = min(max_speed, sqrt(a_lat / |gamma|), min over vertices i ahead of sqrt(v_i^2 + 2 a_b (s_i - s))
-//           with v_i = sqrt(a_lat / |kappa_i|), sqrt(2 a_b (length - goal_tolerance - s)))
+//           with v_i = sqrt(a_lat / |kappa_i|), sqrt(2 a_b (length - goal_tolerance - s - T_v |v|)))
 // so the speed obeys the lateral-acceleration limit a_lat on the path's curves and on the commanded
 // curvature, is down to each curve's speed when it gets there and to 0 at the path's end, braking at a_b.
+// T_v (speed_lag) is the vehicle's speed time constant: after a reference of 0 a first-order lag still
+// covers T_v |v|, so the reference reaches 0 that much before the end.
 #ifndef ROMEO_CORE_GUIDANCE_PURE_PURSUIT_H
 #define ROMEO_CORE_GUIDANCE_PURE_PURSUIT_H
 
@@ -36,6 +38,7 @@ struct PurePursuitConfig
   double max_lateral_acceleration = 1.0;  ///< m/s^2, a_lat = v^2 |curvature|
   double braking_deceleration = 0.8;      ///< m/s^2, a_b: before curves and to the path's end
   double goal_tolerance = 0.2;            ///< m of path left at which the follower stops: done
+  double speed_lag = 1.0;                 ///< s, T_v: speed_time_constant of config/vehicle.yaml
   double search_window = 5.0;             ///< m past the last progress in which the vehicle is looked for
                                           ///< (the first time: the whole path)
 
@@ -76,8 +79,9 @@ public:
   /// The command for the vehicle at pose (rear-axle middle, map) moving at speed (m/s, measured).
   PursuitCommand command(const Pose2& pose, double speed);
 
-  /// The speed limit (m/s) of the path ahead of progress s and of the curvature gamma (formula above).
-  double speedLimit(double s, double gamma) const;
+  /// The speed limit (m/s) of the path ahead of progress s, of the curvature gamma and of the measured
+  /// speed v (formula above).
+  double speedLimit(double s, double gamma, double v = 0.0) const;
 
 private:
   PurePursuitConfig config_;
