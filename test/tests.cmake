@@ -196,6 +196,12 @@ foreach(t participant_exact participant_topic participant_messages)
   add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets ${PROJECT_NAME}_generate_messages_py)
 endforeach()
 add_dependencies(test_bad_fleet fleet_manager)
+# The example guidance (path_follower) in the loop on the campus: it reaches a path's end on ground truth and
+# two runs give the same cmd bytes; it stops before a parked obstacle on its path, and hits it with the
+# safety stop off.
+foreach(t path_follower_reach path_follower_stop)
+  add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets path_follower ${PROJECT_NAME}_generate_messages_py)
+endforeach()
 target_compile_definitions(test_bad_actors PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 add_dependencies(test_bad_actors fleet_manager)
 add_dependencies(test_benchmark_consumers fleet_manager sensor_consumer)
