@@ -5,6 +5,9 @@
   <arg name="safety_stop" default="true"/>
   <arg name="actors" default="none"/>
   <arg name="seed" default="0"/>
+  <arg name="x" default="0.0"/>
+  <arg name="y" default="0.0"/>
+  <arg name="orientation_deg" default="0.0"/>
 
   <include file="$(find romeo)/launch/sim.launch">
     <arg name="use_sim_time" value="true"/>
@@ -13,6 +16,9 @@
     <arg name="world_markers" value="false"/>
     <arg name="actors" value="$(arg actors)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="x" value="$(arg x)"/>
+    <arg name="y" value="$(arg y)"/>
+    <arg name="orientation_deg" value="$(arg orientation_deg)"/>
     <arg name="diagnostic_period" value="0"/>
     <arg name="participants" value="[/romeo1/path_follower]"/>
   </include>

@@ -1,0 +1,20 @@
+# pedestrian_crossing.yaml with the safety stop off: the vehicle drives into the crossing person. Expected to
+# fail no_collision (and only that: after the contact the person walks on and the vehicle drives to the goal).
+name: pedestrian_crossing_no_stop
+world: $(find romeo)/maps/campus.bt
+actors: $(find romeo)/config/scenarios/pedestrian_crossing_actors.yaml
+vehicles:
+  - {robot_id: 1, x: 0.0, y: 0.0, orientation_deg: 0.0}
+system_under_test:
+  launch: $(find romeo)/launch/path_follower.launch
+  args: {robot: romeo1, safety_stop: "false"}
+path: [[0.0, 0.0], [0.0, 15.0]]
+goal: {x: 0.0, y: 15.0, radius: 1.0}
+time_limit: 60.0
+seeds: 10
+criteria:
+  reach_goal: 30.0
+  no_collision: true
+  max_cross_track_error: 0.3
+  max_speed: 2.2
+expect: [no_collision]
