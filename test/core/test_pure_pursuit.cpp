@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "romeo/core/common/config_check.h"
+#include "romeo/core/guidance/path_follower_config.h"
 #include "romeo/core/guidance/pure_pursuit.h"
 
 namespace romeo
@@ -154,6 +155,30 @@ TEST(PurePursuit, BadConfigurationNamesTheParameter)
   EXPECT_EQ(bad([](PurePursuitConfig& c) { c.max_speed = 0.0; }), "max_speed");
   EXPECT_EQ(bad([](PurePursuitConfig&) {}), "accepted");
   EXPECT_THROW(PurePursuit(PurePursuitConfig{ 2.0, 1.0, 1.0 }), ConfigError);
+}
+
+TEST(PathFollowerConfig, EveryPartIsValidatedUnderTheNodesParameterNames)
+{
+  auto bad = [](auto change) {
+    PathFollowerConfig c;
+    change(c);
+    try
+    {
+      c.validate();
+    }
+    catch (const ConfigError& e)
+    {
+      return e.param();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(bad([](PathFollowerConfig&) {}), "accepted");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.period = 0.0; }), "period");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.lag = -0.05; }), "lag");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.tf_timeout = 0.0; }), "tf_timeout");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.map_frame = ""; }), "map_frame");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.pursuit.lookahead_gain = -1.0; }), "lookahead_gain");
+  EXPECT_EQ(bad([](PathFollowerConfig& c) { c.safety.corridor_margin = -0.1; }), "corridor_margin");
 }
 
 }  // namespace romeo
