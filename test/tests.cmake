@@ -8,6 +8,9 @@ catkin_add_gtest(romeo_core_tests
   test/core/test_consumer_tally.cpp
   test/core/test_dcx_sensor.cpp
   test/core/test_fleet_time.cpp
+  test/core/test_guidance_path.cpp
+  test/core/test_pure_pursuit.cpp
+  test/core/test_safety_stop.cpp
   test/core/test_ham_args.cpp
   test/core/test_kinematics.cpp
   test/core/test_log_throttle.cpp
@@ -195,6 +198,12 @@ foreach(t participant_exact participant_topic participant_messages reset_replay)
   add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets ${PROJECT_NAME}_generate_messages_py)
 endforeach()
 add_dependencies(test_bad_fleet fleet_manager)
+# The example guidance (path_follower) in the loop on the campus: it reaches a path's end on ground truth and
+# two runs give the same cmd bytes; it stops before a parked obstacle on its path, and hits it with the
+# safety stop off.
+foreach(t path_follower_reach path_follower_stop)
+  add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets path_follower ${PROJECT_NAME}_generate_messages_py)
+endforeach()
 target_compile_definitions(test_bad_actors PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 add_dependencies(test_bad_actors fleet_manager)
 add_dependencies(test_benchmark_consumers fleet_manager sensor_consumer)
