@@ -354,7 +354,7 @@ install(DIRECTORY include/romeo/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATIO
 install(DIRECTORY launch urdf maps config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # Plain install (not catkin_install_python): that leaves a copy under .ws/build, inside this package, which
 # rosrun would find too.
-install(PROGRAMS scripts/robot_rviz scripts/fleet_rviz scripts/lockstep_guidance
+install(PROGRAMS scripts/robot_rviz scripts/fleet_rviz scripts/lockstep_guidance scripts/scenario
         DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -297,7 +297,8 @@ def parse(text, path="<string>", resolver=None):
         s.criteria = _criteria(c, m["criteria"], set(k for k in ("goal", "path") if k in m))
         limit = s.criteria.get("reach_goal")
         if limit and getattr(s, "time_limit", None) and limit > s.time_limit:
-            c.error(m["criteria"], "criteria.reach_goal", "%g s is beyond time_limit %g s" % (limit, s.time_limit))
+            node = next(v for k, v in m["criteria"].value if k.value == "reach_goal")
+            c.error(node, "criteria.reach_goal", "%g s is beyond time_limit %g s" % (limit, s.time_limit))
     if "expect" in m:
         s.expect = _expect(c, m["expect"], list(s.criteria))
     if c.problems:

@@ -1,0 +1,94 @@
+"""The processes a scenario run starts (ROS layer, no rospy): a roscore if no master runs, the simulator
+(sim.launch, or fleet.launch for several vehicles) and the system under test, each a roslaunch in a
+process group of its own, stopped with SIGINT (roslaunch's own shutdown), SIGKILL after a bounded wait."""
+import os
+import signal
+import subprocess
+import tempfile
+import time
+
+import rosgraph
+import yaml
+
+STOP_WAIT = 15.0  # s of wall time a roslaunch gets to stop its nodes after SIGINT
+
+
+def sim_command(scenario, seed, real_time_factor, participants):
+    """The roslaunch command line of the simulator, and the namespace of its clock's services."""
+    common = ["use_sim_time:=true", "real_time_factor:=%g" % real_time_factor, "autostart:=false",
+              "seed:=%d" % seed, "world:=%s" % scenario.world, "actors:=%s" % scenario.actors,
+              "participants:=%s" % yaml.safe_dump(participants, default_flow_style=True).strip()]
+    if len(scenario.vehicles) == 1:
+        v = scenario.vehicles[0]
+        return (["roslaunch", "romeo", "sim.launch", "robot_id:=%d" % v.robot_id, "x:=%r" % v.x, "y:=%r" % v.y,
+                 "orientation_deg:=%r" % v.orientation_deg] + common, "/sim_clock")
+    fleet = {"vehicles": [{"id": v.robot_id, "x": v.x, "y": v.y, "orientation": v.orientation_deg}
+                          for v in scenario.vehicles]}
+    fd, path = tempfile.mkstemp(prefix="scenario_%s_" % scenario.name, suffix="_fleet.yaml")
+    with os.fdopen(fd, "w") as f:
+        yaml.safe_dump(fleet, f)
+    return ["roslaunch", "romeo", "fleet.launch", "fleet:=%s" % path] + common, "/fleet_manager/sim_clock"
+
+
+def sut_command(scenario):
+    return ["roslaunch", scenario.sut_launch] + ["%s:=%s" % kv for kv in sorted(scenario.sut_args.items())]
+
+
+def sut_nodes(scenario):
+    """The node names the system under test's launch file starts (roslaunch --nodes): its participants."""
+    out = subprocess.run(["roslaunch", "--nodes"] + sut_command(scenario)[1:], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
+    if out.returncode != 0:
+        raise RuntimeError("roslaunch --nodes %s: %s" % (scenario.sut_launch, out.stderr.strip()))
+    return [line.strip() for line in out.stdout.splitlines() if line.strip().startswith("/")]
+
+
+class Processes:
+    """The started processes, stopped in reverse order by stop() (also when the run fails)."""
+
+    def __init__(self, log_dir):
+        self._started, self.log_dir = [], log_dir
+        os.makedirs(log_dir, exist_ok=True)
+
+    def start(self, name, command):
+        log = open(os.path.join(self.log_dir, name + ".log"), "w")
+        p = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        self._started.append((name, p, log))
+        return p
+
+    def ensure_master(self, timeout=30.0):
+        """Starts a roscore if no master answers at ROS_MASTER_URI (a rostest has one: it is used)."""
+        if rosgraph.is_master_online():
+            return False
+        port = rosgraph.network.parse_http_host_and_port(rosgraph.get_master_uri())[1]
+        self.start("roscore", ["roscore", "-p", str(port)])
+        self.wait(lambda: rosgraph.is_master_online(), timeout, "the roscore (port %d) to answer" % port)
+        return True
+
+    def wait(self, ready, timeout, what):
+        """Polls ready() until true; raises RuntimeError after timeout s of wall time or if a process died."""
+        deadline = time.monotonic() + timeout
+        while not ready():
+            self.check(what)
+            if time.monotonic() > deadline:
+                raise RuntimeError("no %s within %.0f s" % (what, timeout))
+            time.sleep(0.05)
+
+    def check(self, what):
+        """Raises RuntimeError naming a started process that exited (and its log)."""
+        for name, p, _ in self._started:
+            if p.poll() is not None:
+                raise RuntimeError("%s exited (%d) while waiting for %s; see %s" % (
+                    name, p.returncode, what, os.path.join(self.log_dir, name + ".log")))
+
+    def stop(self):
+        for name, p, log in reversed(self._started):
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGINT)
+                try:
+                    p.wait(STOP_WAIT)
+                except subprocess.TimeoutExpired:
+                    os.killpg(p.pid, signal.SIGKILL)
+                    p.wait()
+            log.close()
+        self._started = []

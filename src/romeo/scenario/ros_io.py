@@ -1,0 +1,135 @@
+"""The runner's link to a running simulation (rospy): the vehicle under test's topics into a Recorder, the
+reference path published latched, and the run-time control services of the clock (docs/topics.md,
+"Run-time control"): start, reset (with the seed), resume, and step 0 to hold and learn the time held at."""
+import math
+import time
+
+import rosgraph
+import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry, Path
+from std_srvs.srv import Empty, Trigger
+
+from romeo.msg import ActorStates, Clearance, Collision, DcxState, DriveCommand
+from romeo.scenario.recorder import yaw_of
+from romeo.srv import StepSimulation
+
+HOLD_TIMEOUT = 30.0  # s of wall time for the last ground_truth of a hold to arrive, and for a hold to begin
+TOLERANCE = 1e-6  # s: stamps compared as the clock computes them (to the nanosecond)
+
+
+def _reset_type():
+    try:
+        from romeo.srv import ResetSimulation
+    except ImportError:
+        raise RuntimeError("this romeo has no romeo/ResetSimulation service type (/sim_clock/reset)")
+    return ResetSimulation
+
+
+class Simulation:
+    """The vehicle under test (the scenario's first) and the clock whose services are under `clock`."""
+
+    def __init__(self, scenario, clock, recorder):
+        rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
+        self._scenario, self._clock, self._rec = scenario, clock, recorder
+        self.last_stamp = None  # the newest ground_truth stamp seen, of whichever seed
+        ns = "/" + scenario.vehicles[0].ns
+        self._ns = ns
+        self._subs = [rospy.Subscriber(ns + "/ground_truth", Odometry, self._gt, queue_size=1000),
+                      rospy.Subscriber(ns + "/cmd", DriveCommand, lambda m: recorder.command(
+                          m.header.stamp.to_sec(), m.speed, m.curvature), queue_size=1000),
+                      rospy.Subscriber(ns + "/dcx", DcxState, lambda m: recorder.dcx(
+                          m.header.stamp.to_sec(), m.speed, m.curvature), queue_size=1000),
+                      rospy.Subscriber(ns + "/clearance", Clearance, lambda m: recorder.clearance(
+                          m.header.stamp.to_sec(), m.distance), queue_size=1000),
+                      rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100)]
+        if scenario.actors != "none":
+            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, lambda m: recorder.actors(
+                m.header.stamp.to_sec(), [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors]),
+                queue_size=1000))
+        self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
+
+    def _gt(self, m):
+        p, q, tw = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist
+        stamp = m.header.stamp.to_sec()
+        self._rec.ground_truth(stamp, p.x, p.y, yaw_of(q.x, q.y, q.z, q.w), tw.linear.x, tw.angular.z)
+        self.last_stamp = stamp
+
+    def _collision(self, m):
+        if m.event == Collision.BEGIN:
+            self._rec.collision(m.header.stamp.to_sec(), m.what, m.point.x, m.point.y, m.speed)
+
+    def _service(self, name):
+        return self._clock + "/" + name
+
+    def ready(self):
+        """True once the clock serves start, pause, resume, step and reset."""
+        master = rosgraph.Master(rospy.get_name())
+        try:
+            for s in ("start", "resume", "step", "reset"):
+                master.lookupService(self._service(s))
+        except (rosgraph.MasterError, OSError):
+            return False
+        return True
+
+    def publish_path(self):
+        """The scenario's path as nav_msgs/Path in map, latched on /<ns>/reference_path (none: nothing)."""
+        if not self._scenario.path:
+            return
+        msg = Path()
+        msg.header.frame_id = "map"
+        pts = self._scenario.path
+        for i, (x, y) in enumerate(pts):
+            a, b = (pts[i], pts[i + 1]) if i + 1 < len(pts) else (pts[i - 1], pts[i])
+            yaw = math.atan2(b[1] - a[1], b[0] - a[0])
+            pose = PoseStamped()
+            pose.header.frame_id = "map"
+            pose.pose.position.x, pose.pose.position.y = x, y
+            pose.pose.orientation.z, pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+            msg.poses.append(pose)
+        self._path_pub.publish(msg)
+
+    def start(self):
+        rospy.ServiceProxy(self._service("start"), Empty)()
+
+    def _hold(self, check):
+        """Holds the clock (step 0) and waits for the ground_truth stamped at the hold; returns that time."""
+        step = rospy.ServiceProxy(self._service("step"), StepSimulation)
+        deadline = time.monotonic() + HOLD_TIMEOUT
+        while True:  # a step before time starts (participants still joining) answers false and holds there
+            answer = step(0)
+            if answer.success:
+                break
+            check()
+            if time.monotonic() > deadline:
+                raise RuntimeError("%s 0: %s" % (self._service("step"), answer.message))
+        held = answer.held_at.to_sec()
+        deadline = time.monotonic() + HOLD_TIMEOUT
+        while self.last_stamp is None or abs(self.last_stamp - held) > TOLERANCE:
+            check()
+            if time.monotonic() > deadline:
+                raise RuntimeError("held at %.3f s, but the last ground_truth on %s/ground_truth is stamped %s"
+                                   % (held, self._ns, self.last_stamp))
+            time.sleep(0.01)
+        return held
+
+    def run_seed(self, seed, progress_timeout, check):
+        """Resets to `seed`, runs until the recorder says the seed ended, holds; the seed's Track."""
+        self._hold(check)  # nothing of the time before is still on its way
+        answer = rospy.ServiceProxy(self._service("reset"), _reset_type())(use_seed=True, seed=seed)
+        if not answer.success:
+            raise RuntimeError("%s seed %d: %s" % (self._service("reset"), seed, answer.message))
+        self._rec.begin(seed, answer.start.to_sec())
+        resumed = rospy.ServiceProxy(self._service("resume"), Trigger)()
+        if not resumed.success:
+            raise RuntimeError("%s: %s" % (self._service("resume"), resumed.message))
+        newest, since = None, time.monotonic()
+        while not self._rec.ended.wait(0.2):
+            check()
+            if self._rec.newest != newest:
+                newest, since = self._rec.newest, time.monotonic()
+            elif time.monotonic() - since > progress_timeout:
+                raise RuntimeError("seed %d: simulated time has not moved for %.0f s of wall time (at %s s); the "
+                                   "simulator's log names who holds it" % (seed, progress_timeout, newest))
+        self._hold(check)
+        return self._rec.finish()

@@ -1,0 +1,157 @@
+"""`rosrun romeo scenario run FILE [options]` (docs/scenarios.md): the simulator on simulated time, the system
+under test started once, the seeds one after another through /sim_clock/reset, each seed's ground truth
+recorded and judged by the scenario's criteria; a table, JUnit XML and a report folder. Exit status: 0 when
+every verdict is the expected one (without `expect`: every criterion passed in every seed), 1 when not,
+2 when the file is bad or the run could not be made. Standalone it starts a roscore if none runs; as a
+rostest <test> it uses the test's master and writes its JUnit where rostest asks (--gtest_output)."""
+import argparse
+import os
+import sys
+import time
+
+import rospkg
+
+from romeo.scenario import criteria, junit, report, schema, world_plan
+from romeo.scenario.processes import Processes, sim_command, sut_command, sut_nodes
+from romeo.scenario.recorder import Recorder
+
+READY_TIMEOUT = 120.0  # s of wall time for the simulator's services and the participants' joins
+PROGRESS_TIMEOUT = 60.0  # s of wall time without a new ground_truth before a seed is given up
+
+
+def parse_args(argv):
+    ap = argparse.ArgumentParser(prog="scenario", description="Run a scenario file's seeds and judge them.")
+    sub = ap.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run a scenario file")
+    run.add_argument("file")
+    run.add_argument("--seeds", type=int, help="run seeds 0..N-1 instead of the file's")
+    run.add_argument("--real-time-factor", type=float, default=0.0, help="0 (default): flat out")
+    run.add_argument("--report", help="the report folder (default: ./scenario_reports/<name>)")
+    run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only the failing")
+    run.add_argument("--junit", help="write JUnit XML here")
+    run.add_argument("--gtest_output", help="xml:FILE, as rostest passes it: the JUnit file")
+    run.add_argument("--expect", help="pass, or the criteria expected to fail (comma-separated); over the file's")
+    run.add_argument("--participants", help="YAML list of the exact participants the clock waits for "
+                     "(default: the nodes of the system under test's launch file; [] for none)")
+    run.add_argument("--run-on-after-collision", action="store_true",
+                     help="with no_collision, run a seed on after a collision (default: it ends there)")
+    sub.add_parser("check", help="validate scenario files").add_argument("files", nargs="+")
+    return ap.parse_args(argv)
+
+
+def _resolver(pkg):
+    return rospkg.RosPack().get_path(pkg)
+
+
+def _expected(args, scenario):
+    if args.expect is None:
+        return scenario.expect or []
+    if args.expect == "pass":
+        return []
+    names = [n.strip() for n in args.expect.split(",") if n.strip()]
+    unknown = [n for n in names if n not in scenario.criteria]
+    if unknown:
+        raise schema.ScenarioError(["--expect: %s: not a criterion of %s" % (", ".join(unknown), scenario.source)])
+    return names
+
+
+def _bar(done, total, line):
+    if sys.stdout.isatty():
+        width = 30
+        filled = width * done // max(1, total)
+        sys.stdout.write("\r\033[K%s\n[%s%s] %d/%d seeds" % (line, "#" * filled, "." * (width - filled), done, total)
+                         if line else "\r\033[K[%s%s] %d/%d seeds" % ("#" * filled, "." * (width - filled), done, total))
+    elif line:
+        sys.stdout.write("%s  (%d/%d)\n" % (line, done, total))
+    sys.stdout.flush()
+
+
+def verdict_ok(results_by_seed, expected):
+    """True when each criterion expected to fail failed and every other passed, in every seed."""
+    return all(r.passed == (r.name not in expected) for rs in results_by_seed.values() for r in rs)
+
+
+def run(args):
+    scenario = schema.load(args.file, _resolver)
+    if args.seeds is not None:
+        scenario.seeds = list(range(args.seeds))
+    expected = _expected(args, scenario)
+    junit_path = args.junit or (args.gtest_output[4:] if args.gtest_output and
+                                args.gtest_output.startswith("xml:") else None)
+    report_dir = args.report or os.path.join("scenario_reports", scenario.name)
+    from romeo.scenario.ros_io import Simulation  # rospy and romeo's messages only when running
+    procs = Processes(os.path.join(report_dir, "logs"))
+    results, seconds, error = {}, {}, None
+    try:
+        procs.ensure_master()
+        participants = (sut_nodes(scenario) if args.participants is None
+                        else schema.yaml.safe_load(args.participants) or [])
+        command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants)
+        procs.start("simulator", command)
+        stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
+        recorder = Recorder(scenario, stop_at_collision)
+        sim = Simulation(scenario, clock, recorder)
+        procs.wait(sim.ready, READY_TIMEOUT, "simulator services under %s" % clock)
+        sim.publish_path()
+        procs.start("system_under_test", sut_command(scenario))
+        sim.start()
+        print("scenario %s: %d seeds, %s, participants %s" % (scenario.name, len(scenario.seeds),
+              "flat out" if args.real_time_factor == 0 else "real-time factor %g" % args.real_time_factor,
+              participants or "none"))
+        obstacles = world_plan.world_obstacles(scenario.world)
+        _bar(0, len(scenario.seeds), "")
+        for k, seed in enumerate(scenario.seeds):
+            t0 = time.monotonic()
+            track = sim.run_seed(seed, PROGRESS_TIMEOUT, lambda: procs.check("seed %d" % seed))
+            seconds[seed] = time.monotonic() - t0
+            results[seed] = criteria.evaluate(scenario, track)
+            bad = [r.name for r in results[seed] if r.passed == (r.name in expected)]
+            if bad or args.all_reports:
+                report.write_seed(os.path.join(report_dir, "seed_%d.png" % seed), scenario, track, results[seed],
+                                  obstacles)
+            line = "seed %d: %s, %.2f s simulated (%s) in %.2f s" % (
+                seed, "as expected" if not bad else "UNEXPECTED " + ", ".join(bad), track.end, track.end_reason,
+                seconds[seed])
+            for r in results[seed]:
+                if not r.passed:
+                    line += "\n  " + r.message
+            _bar(k + 1, len(scenario.seeds), line)
+        if sys.stdout.isatty():
+            print()
+    except RuntimeError as e:
+        error = str(e)
+    finally:
+        procs.stop()
+    print(report.table(scenario, results))
+    os.makedirs(report_dir, exist_ok=True)
+    with open(os.path.join(report_dir, "table.txt"), "w") as f:
+        f.write(report.table(scenario, results) + "\n")
+    cases = junit.cases(results, expected, seconds)
+    if error:
+        print("scenario %s: %s" % (scenario.name, error), file=sys.stderr)
+        cases.append(junit.Case("run", failure="the run stopped: " + error))
+    if junit_path:
+        junit.write(junit_path, [(scenario.name, cases)])
+    if error:
+        return 2
+    ok = verdict_ok(results, expected)
+    print("%s: %s (report: %s)" % (scenario.name, "as expected" if ok else "FAILED", report_dir))
+    return 0 if ok else 1
+
+
+def main(argv=None):
+    import rospy
+    args = parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
+    try:
+        if args.command == "check":
+            for f in args.files:
+                schema.load(f, _resolver)
+                print("%s: ok" % f)
+            return 0
+        return run(args)
+    except schema.ScenarioError as e:
+        print(e, file=sys.stderr)
+        return 2
+    except RuntimeError as e:
+        print("scenario: %s" % e, file=sys.stderr)
+        return 2
