@@ -47,6 +47,7 @@ class Simulation:
             self._subs.append(rospy.Subscriber("/actors/states", ActorStates, lambda m: recorder.actors(
                 m.header.stamp.to_sec(), [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors]),
                 queue_size=1000))
+        self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
 
     def _gt(self, m):
@@ -62,15 +63,26 @@ class Simulation:
     def _service(self, name):
         return self._clock + "/" + name
 
-    def ready(self):
-        """True once the clock serves start, pause, resume, step and reset."""
+    def _served(self, names):
         master = rosgraph.Master(rospy.get_name())
         try:
-            for s in ("start", "resume", "step", "reset"):
+            for s in names:
                 master.lookupService(self._service(s))
         except (rosgraph.MasterError, OSError):
             return False
         return True
+
+    def ready(self):
+        """True once the clock serves start, resume, step and reset; raises RuntimeError if reset is still missing
+        HOLD_TIMEOUT after the others are served (a romeo without run-time reset)."""
+        if not self._served(("start", "resume", "step")):
+            return False
+        if self._served(("reset",)):
+            return True
+        self._without_reset = getattr(self, "_without_reset", time.monotonic())
+        if time.monotonic() - self._without_reset > HOLD_TIMEOUT:
+            raise RuntimeError("the clock serves %s but no %s" % (self._service("step"), self._service("reset")))
+        return False
 
     def publish_path(self):
         """The scenario's path as nav_msgs/Path in map, latched on /<ns>/reference_path (none: nothing)."""
@@ -104,6 +116,8 @@ class Simulation:
             if time.monotonic() > deadline:
                 raise RuntimeError("%s 0: %s" % (self._service("step"), answer.message))
         held = answer.held_at.to_sec()
+        if abs(held - self._start) <= TOLERANCE:
+            return held  # held at the start: no step was made, no ground_truth published since time (re)started
         deadline = time.monotonic() + HOLD_TIMEOUT
         while self.last_stamp is None or abs(self.last_stamp - held) > TOLERANCE:
             check()
@@ -119,7 +133,8 @@ class Simulation:
         answer = rospy.ServiceProxy(self._service("reset"), _reset_type())(use_seed=True, seed=seed)
         if not answer.success:
             raise RuntimeError("%s seed %d: %s" % (self._service("reset"), seed, answer.message))
-        self._rec.begin(seed, answer.start.to_sec())
+        self._start = answer.start.to_sec()
+        self._rec.begin(seed, self._start)
         resumed = rospy.ServiceProxy(self._service("resume"), Trigger)()
         if not resumed.success:
             raise RuntimeError("%s: %s" % (self._service("resume"), resumed.message))

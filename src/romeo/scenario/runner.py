@@ -30,6 +30,7 @@ def parse_args(argv):
     run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only the failing")
     run.add_argument("--junit", help="write JUnit XML here")
     run.add_argument("--gtest_output", help="xml:FILE, as rostest passes it: the JUnit file")
+    run.add_argument("--text", action="store_true", help=argparse.SUPPRESS)  # rostest --text: ours is text anyway
     run.add_argument("--expect", help="pass, or the criteria expected to fail (comma-separated); over the file's")
     run.add_argument("--participants", help="YAML list of the exact participants the clock waits for "
                      "(default: the nodes of the system under test's launch file; [] for none)")
@@ -122,7 +123,8 @@ def run(args):
         error = str(e)
     finally:
         procs.stop()
-    print(report.table(scenario, results))
+    if results:
+        print(report.table(scenario, results))
     os.makedirs(report_dir, exist_ok=True)
     with open(os.path.join(report_dir, "table.txt"), "w") as f:
         f.write(report.table(scenario, results) + "\n")
