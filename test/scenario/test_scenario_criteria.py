@@ -153,19 +153,23 @@ class Criteria(unittest.TestCase):
 
 
 class Recording(unittest.TestCase):
-    def feed(self, rec, start, until, step=0.01):
+    def feed(self, rec, start, until, step=0.01, seq=0):
         for k in range(int(round(until / step)) + 1):
-            rec.ground_truth(start + k * step, 0.0, k * step, math.pi / 2, 1.0, 0.0)
+            rec.ground_truth(start + k * step, 0.0, k * step, math.pi / 2, 1.0, 0.0, seq + k)
+
+    def seed(self, rec, seed, start):
+        rec.begin(seed)
+        rec.start(start)
 
     def test_a_seed_ends_at_the_goal_or_the_time_limit(self):
         s = scenario()
         rec = Recorder(s, stop_at_collision=True)
-        rec.begin(0, 100.0)
+        self.seed(rec, 0, 100.0)
         self.feed(rec, 100.0, 40.0)
         tr = rec.finish()
         self.assertEqual((tr.end_reason, round(tr.end, 6), len(tr.gt)), ("time_limit", 30.0, 3001))
         s.goal = schema.Goal(x=0.0, y=5.0, radius=1.0)
-        rec.begin(1, 100.0)
+        self.seed(rec, 1, 100.0)
         self.feed(rec, 100.0, 40.0)
         tr = rec.finish()
         self.assertEqual((tr.end_reason, round(tr.end, 6), tr.seed), ("goal", 4.0, 1))
@@ -174,29 +178,84 @@ class Recording(unittest.TestCase):
     def test_a_collision_ends_a_seed_when_asked(self):
         for stop in (True, False):
             rec = Recorder(scenario(), stop_at_collision=stop)
-            rec.begin(0, 0.0)
+            self.seed(rec, 0, 0.0)
             self.feed(rec, 0.0, 3.0)
             rec.collision(2.5, "world", 0.0, 2.5, 1.0)
             self.assertEqual(rec.ended.is_set(), stop)
             tr = rec.finish()
-            self.assertEqual((tr.end_reason, tr.end), ("collision", 2.5) if stop else ("stopped", 3.0))
+            self.assertEqual((tr.end_reason, tr.end, len(tr.gt)), ("collision", 2.5, 251) if stop else ("stopped", 3.0, 301))
+
+    def test_ground_truth_up_to_the_end_counts_whichever_link_came_first(self):
+        rec = Recorder(scenario(), stop_at_collision=True)
+        self.seed(rec, 0, 0.0)
+        self.feed(rec, 0.0, 2.0)
+        rec.collision(2.05, "world", 0.0, 2.05, 1.0)  # its link was faster than ground_truth's
+        for k in range(1, 10):
+            rec.ground_truth(2.0 + 0.01 * k, 0.0, 2.0 + 0.01 * k, 0.0, 1.0, 0.0, 200 + k)  # 2.01 .. 2.05 count
+        tr = rec.finish()
+        self.assertEqual((tr.end, tr.end_reason, len(tr.gt), tr.gt[-1][0]), (2.05, "collision", 206, 2.05))
 
     def test_messages_of_the_seed_before_are_left_out(self):
         rec = Recorder(scenario(), stop_at_collision=False)
-        rec.begin(0, 0.0)
+        self.seed(rec, 0, 0.0)
         self.feed(rec, 0.0, 5.0)
-        rec.finish()
-        rec.begin(1, 0.0)  # time restarts at 0
-        rec.clearance(4.95, 0.1)  # late, of seed 0
-        rec.command(4.90, 9.0, 0.0)
-        rec.collision(4.5, "world", 0.0, 4.5, 1.0)
-        rec.clearance(0.0, 2.0)  # seed 1's first, before its first ground_truth
+        rec.clearance(4.90, 0.3, 98)
+        rec.command(4.85, 1.0, 0.0, 97)
+        self.assertEqual(rec.finish().clearance, [(4.90, 0.3)])
+        rec.begin(1)
+        rec.clearance(4.95, 0.1, 99)  # late, of seed 0, before the reset answered
+        rec.start(0.0)  # time restarts at 0, the numbers too
+        rec.command(4.90, 9.0, 0.0, 98)  # late, of seed 0
+        rec.clearance(0.0, 2.0, 0)  # seed 1's first
+        rec.command(0.05, 1.0, 0.1, 0)
+        rec.command(5.5, 1.0, 0.1, 1)  # seed 1's, later than anything of seed 0
         self.feed(rec, 0.0, 1.0)
-        rec.clearance(1.05, 1.5)  # ahead of ground_truth by less than LATE
-        rec.ground_truth(0.5, 9.0, 9.0, 0.0, 1.0, 0.0)  # a duplicate stamp: ignored
+        rec.clearance(1.05, 1.5, 1)  # ahead of ground_truth
         tr = rec.finish()
         self.assertEqual(tr.clearance, [(0.0, 2.0), (1.05, 1.5)])
-        self.assertEqual((tr.cmd, tr.collisions, len(tr.gt)), ([], [], 101))
+        self.assertEqual((tr.cmd, len(tr.gt)), ([(0.05, 1.0, 0.1), (5.5, 1.0, 0.1)], 101))
+
+    def test_the_first_seed_takes_what_follows_the_start(self):
+        for fresh, want in ((True, 3), (False, 0)):
+            rec = Recorder(scenario(), stop_at_collision=False)
+            rec.actors(1.0, [("walker", 0.0, 0.0)], 0)  # at the start time, before the first seed
+            rec.begin(0, fresh=fresh)
+            rec.start(1.0)
+            for k in range(1, 4):
+                rec.actors(1.0 + 0.01 * k, [("walker", 0.0, 0.01 * k)], k)
+            self.assertEqual(len(rec.finish().actors.get("walker", [])), want)
+
+    def test_a_seed_shorter_than_a_period_is_told_by_the_numbers(self):
+        rec = Recorder(scenario(), stop_at_collision=False)
+        self.seed(rec, 0, 1.0)
+        self.feed(rec, 1.0, 0.03)  # ground_truth 1.00 .. 1.03, seq 0 .. 3
+        rec.clearance(1.0, 5.0, 0)
+        rec.finish()
+        self.seed(rec, 1, 1.0)
+        rec.clearance(1.05, 4.0, 0)  # later than anything of seed 0, but numbered from the start again
+        self.feed(rec, 1.0, 1.0)
+        tr = rec.finish()
+        self.assertEqual((tr.clearance, len(tr.gt)), ([(1.05 - 1.0, 4.0)], 101))
+
+    def test_a_collision_later_than_the_seed_befores_counts(self):
+        rec = Recorder(scenario(), stop_at_collision=False)
+        self.seed(rec, 0, 0.0)
+        self.feed(rec, 0.0, 8.0)
+        rec.collision(7.4, "world", 0.0, 7.4, 1.0, 0)
+        rec.finish()
+        self.seed(rec, 1, 0.0)
+        self.feed(rec, 0.0, 9.5)
+        rec.collision(9.0, "walker", 0.0, 9.0, 1.0, 1)  # a numbering that runs on over resets
+        self.assertEqual([c[1] for c in rec.finish().collisions], ["walker"])
+
+    def test_a_reset_that_numbers_on_is_told_by_the_stamps(self):
+        rec = Recorder(scenario(), stop_at_collision=False)
+        self.seed(rec, 0, 1.0)
+        self.feed(rec, 1.0, 2.0)
+        rec.finish()
+        self.seed(rec, 1, 1.0)
+        self.feed(rec, 1.0, 1.0, seq=500)
+        self.assertEqual(len(rec.finish().gt), 101)
 
     def test_yaw_of_a_quaternion(self):
         for yaw in (0.0, 1.0, -2.5, math.pi / 2):

@@ -37,28 +37,31 @@ class Simulation:
         self._ns = ns
         self._subs = [rospy.Subscriber(ns + "/ground_truth", Odometry, self._gt, queue_size=1000),
                       rospy.Subscriber(ns + "/cmd", DriveCommand, lambda m: recorder.command(
-                          m.header.stamp.to_sec(), m.speed, m.curvature), queue_size=1000),
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
                       rospy.Subscriber(ns + "/dcx", DcxState, lambda m: recorder.dcx(
-                          m.header.stamp.to_sec(), m.speed, m.curvature), queue_size=1000),
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
                       rospy.Subscriber(ns + "/clearance", Clearance, lambda m: recorder.clearance(
-                          m.header.stamp.to_sec(), m.distance), queue_size=1000),
+                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000),
                       rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100)]
         if scenario.actors != "none":
             self._subs.append(rospy.Subscriber("/actors/states", ActorStates, lambda m: recorder.actors(
-                m.header.stamp.to_sec(), [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors]),
+                m.header.stamp.to_sec(), [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors], m.header.seq),
                 queue_size=1000))
+        self._ran = False  # a seed has run
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
+        # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)
+        self._period = rospy.get_param(ns + "/motion/control_period", 0.05)
         self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
 
     def _gt(self, m):
         p, q, tw = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist
         stamp = m.header.stamp.to_sec()
-        self._rec.ground_truth(stamp, p.x, p.y, yaw_of(q.x, q.y, q.z, q.w), tw.linear.x, tw.angular.z)
+        self._rec.ground_truth(stamp, p.x, p.y, yaw_of(q.x, q.y, q.z, q.w), tw.linear.x, tw.angular.z, m.header.seq)
         self.last_stamp = stamp
 
     def _collision(self, m):
         if m.event == Collision.BEGIN:
-            self._rec.collision(m.header.stamp.to_sec(), m.what, m.point.x, m.point.y, m.speed)
+            self._rec.collision(m.header.stamp.to_sec(), m.what, m.point.x, m.point.y, m.speed, m.header.seq)
 
     def _service(self, name):
         return self._clock + "/" + name
@@ -129,12 +132,16 @@ class Simulation:
 
     def run_seed(self, seed, progress_timeout, check):
         """Resets to `seed`, runs until the recorder says the seed ended, holds; the seed's Track."""
-        self._hold(check)  # nothing of the time before is still on its way
+        held = self._hold(check)
+        self._settle(held, check)  # nothing of the time before is still on its way
+        # before the reset: what it publishes is the seed's
+        self._rec.begin(seed, fresh=not self._ran and abs(held - self._start) <= TOLERANCE)
+        self._ran = True
         answer = rospy.ServiceProxy(self._service("reset"), _reset_type())(use_seed=True, seed=seed)
         if not answer.success:
             raise RuntimeError("%s seed %d: %s" % (self._service("reset"), seed, answer.message))
         self._start = answer.start.to_sec()
-        self._rec.begin(seed, self._start)
+        self._rec.start(self._start)
         resumed = rospy.ServiceProxy(self._service("resume"), Trigger)()
         if not resumed.success:
             raise RuntimeError("%s: %s" % (self._service("resume"), resumed.message))
@@ -146,5 +153,21 @@ class Simulation:
             elif time.monotonic() - since > progress_timeout:
                 raise RuntimeError("seed %d: simulated time has not moved for %.0f s of wall time (at %s s); the "
                                    "simulator's log names who holds it" % (seed, progress_timeout, newest))
-        self._hold(check)
+        held = self._hold(check)
+        self._settle(held, check)
         return self._rec.finish()
+
+    def _settle(self, held, check):
+        """Waits until clearance and dcx, published every control period, have their last message at or
+        before `held` in: what was published before the hold is then recorded (other links than
+        ground_truth's)."""
+        due = held - self._period + TOLERANCE
+        if due < self._start:
+            return
+        deadline = time.monotonic() + HOLD_TIMEOUT
+        while any(self._rec.last.get(k, (-1.0,))[0] < due for k in ("clearance", "dcx")):
+            check()
+            if time.monotonic() > deadline:
+                raise RuntimeError("held at %.3f s, but the last clearance and dcx are stamped %s" % (
+                    held, {k: self._rec.last.get(k) for k in ("clearance", "dcx")}))
+            time.sleep(0.01)
