@@ -42,11 +42,15 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>              <!-- sim.launch rviz:=true, robot_rviz -->
   <depend>roslaunch</depend>
+  <!-- the scenario runner (src/romeo/scenario, scripts/scenario; also scripts/screenshot_check) -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rospkg</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>rospy</test_depend>             <!-- scripts/screenshot_check -->
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

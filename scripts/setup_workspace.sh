@@ -23,6 +23,8 @@ ROMEO_DEBS=(
   # rviz and its screenshot check (scripts/screenshot_check): Xvfb, software OpenGL, ImageMagick;
   # rospy and PyYAML drive the check.
   rviz xvfb xauth libgl1-mesa-dri imagemagick python3-rospy python3-yaml
+  # the scenario runner's report pictures (src/romeo/scenario/report.py)
+  python3-matplotlib
   # Clients not written here, in the tests: MRPT's CSickLaserSerial, CGyroKVHDSP3000 and CGPSInterface
   # and gpsd on the emulated lines (test_mrpt_sick, test_mrpt_gyro, test_gps_mrpt, test_gps_gpsd);
   # pynmea2 decodes the NMEA corpus (test/nmea_corpus_check) independently of our parser.

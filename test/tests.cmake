@@ -73,8 +73,8 @@ catkin_run_tests_target(python lockstep_gate python-lockstep_gate.xml
 
 # The scenario runner's ROS-free parts (romeo.scenario, docs/scenarios.md), without a master: the schema's
 # errors (file, line, field), each criterion on constructed tracks and the recorder's seeds, its JUnit as
-# catkin_test_results and rostest's reader count it, and the launch arguments it passes.
-foreach(part schema criteria junit launch)
+# catkin_test_results and rostest's reader count it, the launch arguments it passes, its verdict and pictures.
+foreach(part schema criteria junit runner)
   catkin_run_tests_target(python scenario_${part} python-scenario_${part}.xml
     COMMAND "/usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scenario/test_scenario_${part}.py --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/python-scenario_${part}.xml")
 endforeach()

@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""The scenario runner's parts around a run, without a master: the command lines it starts
+(romeo.scenario.processes: every argument it passes is one that launch/sim.launch, for one vehicle, or
+launch/fleet.launch, for several, declares, since roslaunch refuses an unknown one only when the run starts;
+the fleet file in fleet.launch's format), its command line as a user and as rostest give it, its verdict
+against the expectation, and the report's table and picture. Usage: test_scenario_runner.py [--junit FILE]."""
+import os
+import sys
+import tempfile
+import unittest
+import xml.etree.ElementTree as ElementTree
+
+import yaml
+
+import unit_main  # noqa: F401  (puts this tree's src/ on the path)
+from romeo.scenario import report, runner, schema
+from romeo.scenario.criteria import Result
+from romeo.scenario.processes import sim_command, sut_command
+from romeo.scenario.track import Track
+
+ROOT = os.path.join(unit_main.HERE, "..", "..")
+FILE = """\
+name: two
+world: /w/campus.bt
+vehicles: [{robot_id: 3, x: 1.5, y: -2.0, orientation_deg: 90}, {robot_id: 4, x: 0, y: 12}]
+system_under_test: {launch: /l/guidance.launch, args: {robot: romeo3, safety_stop: false}}
+time_limit: 10
+seeds: 2
+criteria: {no_collision: true}
+"""
+
+
+def declared(launch):
+    return {a.get("name") for a in ElementTree.parse(os.path.join(ROOT, "launch", launch)).getroot().iter("arg")}
+
+
+def arguments(command):
+    return dict(a.split(":=", 1) for a in command if ":=" in a)
+
+
+class Launch(unittest.TestCase):
+    def test_one_vehicle_runs_sim_launch_with_its_pose_and_seed(self):
+        s = schema.parse(FILE.replace(", {robot_id: 4, x: 0, y: 12}", ""), "two.yaml")
+        command, clock = sim_command(s, 7, 0.0, ["/guidance"])
+        self.assertEqual((command[:3], clock), (["roslaunch", "romeo", "sim.launch"], "/sim_clock"))
+        args = arguments(command)
+        self.assertEqual(set(args) - declared("sim.launch"), set())
+        self.assertEqual(args, {"robot_id": "3", "x": "1.5", "y": "-2.0", "orientation_deg": "90.0",
+                                "use_sim_time": "true", "real_time_factor": "0", "autostart": "false",
+                                "seed": "7", "world": "/w/campus.bt", "actors": "none",
+                                "participants": "[/guidance]"})
+
+    def test_several_vehicles_run_fleet_launch_with_a_fleet_file(self):
+        s = schema.parse(FILE, "two.yaml")
+        command, clock = sim_command(s, 0, 10.0, [])
+        self.assertEqual((command[:3], clock), (["roslaunch", "romeo", "fleet.launch"], "/fleet_manager/sim_clock"))
+        args = arguments(command)
+        self.assertEqual(set(args) - declared("fleet.launch"), set())
+        self.assertEqual((args["participants"], args["real_time_factor"]), ("[]", "10"))
+        with open(args["fleet"]) as f:
+            fleet = yaml.safe_load(f)
+        os.remove(args["fleet"])
+        self.assertEqual(fleet, {"vehicles": [{"id": 3, "x": 1.5, "y": -2.0, "orientation": 90.0},
+                                              {"id": 4, "x": 0.0, "y": 12.0, "orientation": 0.0}]})
+
+    def test_the_system_under_test_gets_its_args(self):
+        s = schema.parse(FILE, "two.yaml")
+        self.assertEqual(sut_command(s), ["roslaunch", "/l/guidance.launch", "robot:=romeo3", "safety_stop:=false"])
+
+
+def results(collide):
+    """{seed: [Result]} of two seeds, seed 1 colliding if `collide`."""
+    return {seed: [Result("reach_goal", True, 9.5, 9.5, "seed %d: reach_goal at t=9.50 s <= 10.00 s" % seed),
+                   Result("no_collision", not (collide and seed == 1), 1 if collide and seed == 1 else 0, None, "m")]
+            for seed in (0, 1)}
+
+
+class Verdict(unittest.TestCase):
+    def test_as_expected_means_every_seed(self):
+        self.assertTrue(runner.verdict_ok(results(False), []))
+        self.assertFalse(runner.verdict_ok(results(True), []))
+        self.assertFalse(runner.verdict_ok(results(True), ["no_collision"]))  # seed 0 did not collide
+        every = {s: [Result(r.name, r.name != "no_collision", r.worst, r.at, r.message) for r in rs]
+                 for s, rs in results(True).items()}
+        self.assertTrue(runner.verdict_ok(every, ["no_collision"]))
+
+    def test_command_line_as_rostest_gives_it(self):
+        args = runner.parse_args(["run", "p.yaml", "--seeds", "3", "--gtest_output=xml:/r/x.xml", "--text"])
+        self.assertEqual((args.file, args.seeds, args.gtest_output, args.real_time_factor),
+                         ("p.yaml", 3, "xml:/r/x.xml", 0.0))
+
+    def test_expect_on_the_command_line(self):
+        s = schema.parse(FILE, "two.yaml")
+        self.assertEqual(runner._expected(runner.parse_args(["run", "f", "--expect", "no_collision"]), s),
+                         ["no_collision"])
+        self.assertEqual(runner._expected(runner.parse_args(["run", "f", "--expect", "pass"]), s), [])
+        with self.assertRaises(schema.ScenarioError):
+            runner._expected(runner.parse_args(["run", "f", "--expect", "max_speed"]), s)
+
+
+class Report(unittest.TestCase):
+    def test_table_has_a_row_per_seed_with_verdicts_and_worst_values(self):
+        text = report.table(None, results(True))
+        self.assertEqual(text.splitlines(), ["seed  reach_goal  no_collision", "0     pass 9.50   pass 0",
+                                             "1     pass 9.50   FAIL 1"])
+
+    def test_picture_of_a_run(self):
+        s = schema.parse(FILE.replace("criteria: {no_collision: true}", "criteria: {no_collision: true, "
+                                      "stay_inside: [[-5, -5], [5, -5], [5, 20], [-5, 20]]}\npath: [[0, 0], [0, 10]]\n"
+                                      "goal: {x: 0, y: 10, radius: 1}"), "two.yaml")
+        tr = Track(3)
+        tr.gt = [(k * 0.1, 0.0, k * 0.1, 1.57, 1.0, 0.0) for k in range(100)]
+        tr.clearance = [(k * 0.5, 2.0) for k in range(20)]
+        tr.cmd = tr.dcx = [(k * 0.5, 1.0, 0.0) for k in range(20)]
+        tr.actors = {"walker": [(k * 0.1, 1.0, k * 0.05) for k in range(100)]}
+        tr.collisions = [(9.9, "walker", 0.3, 9.9, 1.0)]
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "seed_3.png")
+            report.write_seed(path, s, tr, results(True)[1], [([(2, 2), (3, 2), (3, 3)], False)])
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            self.assertGreater(os.path.getsize(path), 20000)
+
+
+if __name__ == "__main__":
+    sys.exit(unit_main.main("romeo.scenario_runner", [Launch, Verdict, Report], __doc__))
