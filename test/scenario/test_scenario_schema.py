@@ -2,7 +2,9 @@
 """Scenario files (romeo.scenario.schema), without a master: docs/scenarios.md's example loads as written,
 and each bad file is refused with the file, the line and the field named (every problem, not only the first).
 Usage: test_scenario_schema.py [--junit FILE]."""
+import os
 import sys
+import tempfile
 import unittest
 
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
@@ -149,6 +151,22 @@ class Schema(unittest.TestCase):
     def test_find_of_an_unknown_package(self):
         self.assertEqual(problems(GOOD, "$(find romeo)/launch", "$(find romeo_nope)/launch"),
                          ["pedestrian.yaml:7: system_under_test.launch: $(find romeo_nope): no package romeo_nope"])
+
+    def test_files_named_must_exist_when_loaded(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "pedestrian.yaml")
+            with open(path, "w") as f:
+                f.write(GOOD)
+            with self.assertRaises(schema.ScenarioError) as e:
+                schema.load(path, resolve)
+            self.assertEqual(e.exception.problems, [
+                "%s:2: world: no such file: /ws/romeo/maps/campus.bt" % path,
+                "%s:3: actors: no such file: /ws/romeo/config/actors.yaml" % path,
+                "%s:7: system_under_test.launch: no such file: /ws/romeo/launch/path_follower.launch" % path])
+            for name in ("maps/campus.bt", "config/actors.yaml", "launch/path_follower.launch"):
+                os.makedirs(os.path.dirname(os.path.join(d, name)), exist_ok=True)
+                open(os.path.join(d, name), "w").close()
+            self.assertEqual(schema.load(path, lambda pkg: d).world, os.path.join(d, "maps/campus.bt"))
 
     def test_every_problem_is_reported(self):
         got = problems(GOOD.replace("max_speed: 2.0", "max_speed: fast").replace("seeds: 3", "seeds: -2"))

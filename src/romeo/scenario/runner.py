@@ -146,12 +146,17 @@ def main(argv=None):
     args = parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     try:
         if args.command == "check":
+            bad = 0
             for f in args.files:
-                schema.load(f, _resolver)
-                print("%s: ok" % f)
-            return 0
+                try:
+                    schema.load(f, _resolver)
+                    print("%s: ok" % f)
+                except (schema.ScenarioError, OSError) as e:
+                    print(e, file=sys.stderr)
+                    bad += 1
+            return 2 if bad else 0
         return run(args)
-    except schema.ScenarioError as e:
+    except (schema.ScenarioError, OSError) as e:
         print(e, file=sys.stderr)
         return 2
     except RuntimeError as e:

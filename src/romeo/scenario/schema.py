@@ -2,6 +2,7 @@
 `pedestrian.yaml:12: criteria.min_clearance: must be a number >= 0, got 'abc'`. Unknown keys are errors.
 $(find pkg) in world, actors and system_under_test is expanded by a resolver handed in (pkg -> path; the
 runner passes rospkg's), so this module needs no ROS."""
+import os
 import re
 
 import yaml
@@ -106,7 +107,7 @@ class _Checker:
             return None
         return v
 
-    def text(self, node, field, pattern=None, expand=False):
+    def text(self, node, field, pattern=None, expand=False, is_file=False):
         v = self.value(node) if isinstance(node, yaml.ScalarNode) else None
         if isinstance(v, (int, float)) and not isinstance(v, bool) and not pattern and not expand:
             v = str(v)
@@ -114,7 +115,10 @@ class _Checker:
             what = "letters, digits and _" if pattern else "a string"
             self.error(node, field, "must be %s, got %s" % (what, _got(node)))
             return None
-        return self.expand(node, field, v) if expand else v
+        v = self.expand(node, field, v) if expand else v
+        if is_file and v is not None and not os.path.isfile(v):
+            self.error(node, field, "no such file: %s" % v)
+        return v
 
     def scalar_text(self, node, field):
         """A roslaunch argument: any scalar, as roslaunch reads it (true -> "true")."""
@@ -243,14 +247,16 @@ def _expect(c, node, criteria):
 
 def load(path, resolver=None):
     """The Scenario of the file at `path`; raises ScenarioError (every problem, each with file, line,
-    field). resolver(pkg) -> the package's path, for $(find pkg) (None: left as written)."""
+    field). resolver(pkg) -> the package's path, for $(find pkg) (None: left as written). The files it
+    names (world, actors, system_under_test.launch) must exist."""
     with open(path) as f:
         text = f.read()
-    return parse(text, path, resolver)
+    return parse(text, path, resolver, check_files=True)
 
 
-def parse(text, path="<string>", resolver=None):
-    """load() of the text of a file named `path` (in the messages)."""
+def parse(text, path="<string>", resolver=None, check_files=False):
+    """load() of the text of a file named `path` (in the messages); check_files: whether the files it
+    names must exist."""
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError as e:
@@ -268,15 +274,15 @@ def parse(text, path="<string>", resolver=None):
     if "name" in m:
         s.name = c.text(m["name"], "name", pattern=r"[A-Za-z0-9_]+")
     if "world" in m:
-        s.world = c.text(m["world"], "world", expand=True)
+        s.world = c.text(m["world"], "world", expand=True, is_file=check_files)
     if "actors" in m:
-        s.actors = c.text(m["actors"], "actors", expand=True)
+        s.actors = c.text(m["actors"], "actors", expand=True, is_file=check_files and m["actors"].value != "none")
     if "vehicles" in m:
         s.vehicles = _vehicles(c, m["vehicles"])
     if "system_under_test" in m:
         sut = c.mapping(m["system_under_test"], "system_under_test", ("launch", "args"), required=("launch",))
         if sut and "launch" in sut:
-            s.sut_launch = c.text(sut["launch"], "system_under_test.launch", expand=True)
+            s.sut_launch = c.text(sut["launch"], "system_under_test.launch", expand=True, is_file=check_files)
         if sut and "args" in sut:
             args = sut["args"]
             if not isinstance(args, yaml.MappingNode):
