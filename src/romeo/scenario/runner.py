@@ -6,6 +6,7 @@ every verdict is the expected one (without `expect`: every criterion passed in e
 rostest <test> it uses the test's master and writes its JUnit where rostest asks (--gtest_output)."""
 import argparse
 import os
+import signal
 import sys
 import time
 
@@ -141,8 +142,13 @@ def run(args):
     return 0 if ok else 1
 
 
+def _terminated(signum, frame):
+    raise SystemExit("scenario: terminated (signal %d)" % signum)  # so that the started processes are stopped
+
+
 def main(argv=None):
     import rospy
+    signal.signal(signal.SIGTERM, _terminated)  # rostest's time-limit, a CI's cancel
     args = parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     try:
         if args.command == "check":
