@@ -6,9 +6,10 @@ A reset restarts simulated time and the messages' header.seq, so a message of th
 arrive after the next seed has begun. Each topic has one publisher, and a link delivers in order, with stamps
 and seq increasing: on each topic, the seed's messages are those from the first one whose stamp or seq is
 not above the message before it (time went back to the start) on. A topic without a message before the seed
-takes its first message as the seed's; collisions are sparse and taken as they come. The runner begins a seed before it asks for the reset, so whatever the
-reset publishes counts for the new seed; and before a reset it holds the clock and waits until ground_truth,
-clearance and dcx have arrived up to the hold (ros_io), so for those nothing of the time before is on its way."""
+takes its first message as the seed's; collisions are sparse and taken as they come. The runner begins a
+seed before it asks for the reset, so whatever the reset publishes counts for the new seed; and before a
+reset it holds the clock and waits until ground_truth, clearance and dcx have arrived up to the hold
+(ros_io), so for those nothing of the time before is on its way."""
 import math
 import threading
 

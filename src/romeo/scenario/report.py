@@ -51,7 +51,8 @@ def _plan(ax, scenario, track, obstacles):
         ax.annotate("%s t=%.1f s" % (what, t), (x, y), xytext=(5, 5), textcoords="offset points", color="r")
     pts = [(x, y) for x, y in zip(xs, ys)] + list(scenario.path or [])
     if goal is not None:
-        pts += goal.polygon or [(goal.x - goal.radius, goal.y - goal.radius), (goal.x + goal.radius, goal.y + goal.radius)]
+        r = goal.radius
+        pts += goal.polygon or [(goal.x - r, goal.y - r), (goal.x + r, goal.y + r)]
     if pts:
         margin = 5.0
         ax.set_xlim(min(p[0] for p in pts) - margin, max(p[0] for p in pts) + margin)

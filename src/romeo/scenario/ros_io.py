@@ -44,9 +44,7 @@ class Simulation:
                           m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000),
                       rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100)]
         if scenario.actors != "none":
-            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, lambda m: recorder.actors(
-                m.header.stamp.to_sec(), [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors], m.header.seq),
-                queue_size=1000))
+            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, self._actors, queue_size=1000))
         self._ran = False  # a seed has run
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)
@@ -58,6 +56,10 @@ class Simulation:
         stamp = m.header.stamp.to_sec()
         self._rec.ground_truth(stamp, p.x, p.y, yaw_of(q.x, q.y, q.z, q.w), tw.linear.x, tw.angular.z, m.header.seq)
         self.last_stamp = stamp
+
+    def _actors(self, m):
+        states = [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors]
+        self._rec.actors(m.header.stamp.to_sec(), states, m.header.seq)
 
     def _collision(self, m):
         if m.event == Collision.BEGIN:

@@ -58,11 +58,12 @@ def _expected(args, scenario):
 
 
 def _bar(done, total, line):
+    """A line per finished seed; on a terminal also a bar, redrawn below the lines."""
     if sys.stdout.isatty():
         width = 30
         filled = width * done // max(1, total)
-        sys.stdout.write("\r\033[K%s\n[%s%s] %d/%d seeds" % (line, "#" * filled, "." * (width - filled), done, total)
-                         if line else "\r\033[K[%s%s] %d/%d seeds" % ("#" * filled, "." * (width - filled), done, total))
+        bar = "[%s%s] %d/%d seeds" % ("#" * filled, "." * (width - filled), done, total)
+        sys.stdout.write("\r\033[K" + (line + "\n" if line else "") + bar)
     elif line:
         sys.stdout.write("%s  (%d/%d)\n" % (line, done, total))
     sys.stdout.flush()
