@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ElementTree
 import yaml
 
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
-from romeo.scenario import report, runner, schema
+from romeo.scenario import report, runner, schema, world_plan
 from romeo.scenario.criteria import Result
 from romeo.scenario.processes import sim_command, sut_command
 from romeo.scenario.track import Track
@@ -103,6 +103,27 @@ class Report(unittest.TestCase):
         text = report.table(None, results(True))
         self.assertEqual(text.splitlines(), ["seed  reach_goal  no_collision", "0     pass 9.50   pass 0",
                                              "1     pass 9.50   FAIL 1"])
+
+    def test_the_world_in_plan(self):
+        scene = {"boxes": [{"center": [10, 0], "size": [4, 2, 3], "yaw": 1.5707963267948966,
+                            "repeat": {"count": 2, "step": [0, 5]}},
+                           {"center": [0, 0], "base": 2.6, "size": [2, 2, 0.2]}],
+                 "cylinders": [{"center": [1, 1], "radius": 0.5, "height": 1}],
+                 "walls": [{"start": [0, 0], "end": [0, 6], "thickness": 0.2, "height": 1}],
+                 "trees": [{"position": [5, 5], "trunk_radius": 0.2, "trunk_height": 2, "crown_radius": 2}]}
+        got = world_plan.scene_obstacles(scene)
+        self.assertEqual([overhead for _, overhead in got], [False, False, True, False, False, True, False])
+
+        def box(poly):
+            return [round(min(p[0] for p in poly), 6), round(max(p[0] for p in poly), 6),
+                    round(min(p[1] for p in poly), 6), round(max(p[1] for p in poly), 6)]
+        self.assertEqual(box(got[0][0]), [9, 11, -2, 2])  # 4 m along its yaw, +Y
+        self.assertEqual(box(got[1][0]), [9, 11, 3, 7])  # repeated 5 m north
+        self.assertEqual(box(got[4][0]), [-0.1, 0.1, 0, 6])  # the wall, 0.2 m thick
+        self.assertAlmostEqual(max(p[0] for p in got[5][0]), 7.0)  # the crown, 2 m round the trunk
+        self.assertEqual(world_plan.world_obstacles("/nowhere/world.bt"), [])
+        campus = world_plan.world_obstacles(os.path.join(ROOT, "maps", "campus.bt"))
+        self.assertGreater(len(campus), 100)
 
     def test_picture_of_a_run(self):
         s = schema.parse(FILE.replace("criteria: {no_collision: true}", "criteria: {no_collision: true, "

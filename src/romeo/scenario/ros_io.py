@@ -15,6 +15,7 @@ from romeo.scenario.recorder import yaw_of
 from romeo.srv import StepSimulation
 
 HOLD_TIMEOUT = 30.0  # s of wall time for the last ground_truth of a hold to arrive, and for a hold to begin
+START_TIMEOUT = 120.0  # s of wall time for the first hold: time starts once the participants have joined
 TOLERANCE = 1e-6  # s: stamps compared as the clock computes them (to the nanosecond)
 
 
@@ -109,10 +110,10 @@ class Simulation:
     def start(self):
         rospy.ServiceProxy(self._service("start"), Empty)()
 
-    def _hold(self, check):
+    def _hold(self, check, timeout=HOLD_TIMEOUT):
         """Holds the clock (step 0) and waits for the ground_truth stamped at the hold; returns that time."""
         step = rospy.ServiceProxy(self._service("step"), StepSimulation)
-        deadline = time.monotonic() + HOLD_TIMEOUT
+        deadline = time.monotonic() + timeout
         while True:  # a step before time starts (participants still joining) answers false and holds there
             answer = step(0)
             if answer.success:
@@ -134,7 +135,7 @@ class Simulation:
 
     def run_seed(self, seed, progress_timeout, check):
         """Resets to `seed`, runs until the recorder says the seed ended, holds; the seed's Track."""
-        held = self._hold(check)
+        held = self._hold(check, HOLD_TIMEOUT if self._ran else START_TIMEOUT)
         self._settle(held, check)  # nothing of the time before is still on its way
         # before the reset: what it publishes is the seed's
         self._rec.begin(seed, fresh=not self._ran and abs(held - self._start) <= TOLERANCE)
