@@ -25,7 +25,7 @@ def parse_args(argv):
     sub = ap.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run a scenario file")
     run.add_argument("file")
-    run.add_argument("--seeds", type=int, help="run seeds 0..N-1 instead of the file's")
+    run.add_argument("--seeds", type=_count, help="run seeds 0..N-1 instead of the file's")
     run.add_argument("--real-time-factor", type=float, default=0.0, help="0 (default): flat out")
     run.add_argument("--report", help="the report folder (default: ./scenario_reports/<name>)")
     run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only the failing")
@@ -39,6 +39,13 @@ def parse_args(argv):
                      help="with no_collision, run a seed on after a collision (default: it ends there)")
     sub.add_parser("check", help="validate scenario files").add_argument("files", nargs="+")
     return ap.parse_args(argv)
+
+
+def _count(text):
+    n = int(text)
+    if n < 1:
+        raise argparse.ArgumentTypeError("must be >= 1, got %d" % n)
+    return n
 
 
 def _resolver(pkg):
@@ -69,6 +76,16 @@ def _bar(done, total, line):
     sys.stdout.flush()
 
 
+def _participants(text):
+    try:
+        names = schema.yaml.safe_load(text) or []
+    except schema.yaml.YAMLError as e:
+        raise RuntimeError("--participants: not YAML: %s" % e)
+    if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+        raise RuntimeError("--participants: must be a list of node names, got %r" % text)
+    return names
+
+
 def verdict_ok(results_by_seed, expected):
     """True when each criterion expected to fail failed and every other passed, in every seed."""
     return all(r.passed == (r.name not in expected) for rs in results_by_seed.values() for r in rs)
@@ -82,13 +99,13 @@ def run(args):
     junit_path = args.junit or (args.gtest_output[4:] if args.gtest_output and
                                 args.gtest_output.startswith("xml:") else None)
     report_dir = args.report or os.path.join("scenario_reports", scenario.name)
-    from romeo.scenario.ros_io import Simulation  # rospy and romeo's messages only when running
+    from rospy.exceptions import ROSException  # rospy and romeo's messages only when running
+    from romeo.scenario.ros_io import Simulation
     procs = Processes(os.path.join(report_dir, "logs"))
     results, seconds, error = {}, {}, None
     try:
         procs.ensure_master()
-        participants = (sut_nodes(scenario) if args.participants is None
-                        else schema.yaml.safe_load(args.participants) or [])
+        participants = sut_nodes(scenario) if args.participants is None else _participants(args.participants)
         command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants)
         procs.start("simulator", command)
         stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
@@ -121,7 +138,7 @@ def run(args):
             _bar(k + 1, len(scenario.seeds), line)
         if sys.stdout.isatty():
             print()
-    except RuntimeError as e:
+    except (RuntimeError, ROSException) as e:  # ROSException: a service call that failed (rospy's own)
         error = str(e)
     finally:
         procs.stop()
