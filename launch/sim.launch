@@ -19,6 +19,7 @@
   <arg name="use_sim_time" default="false"/>    <!-- true: simulated time from romeo/SimClock on /clock -->
   <arg name="real_time_factor" default="1.0"/>  <!-- with use_sim_time: 1 real time, 10 ten times faster, 0 flat out -->
   <arg name="autostart" default="true"/>        <!-- with use_sim_time: false holds time until sim_clock/start is called -->
+  <arg name="clock_period" default="0.0"/>      <!-- with use_sim_time: s of simulated time between /clock messages (0: every step) -->
   <arg name="paths" default="true"/>            <!-- path/ground_truth, path/odom, path/gps for rviz (display only) -->
   <arg name="rviz" default="false"/>            <!-- open rviz on this vehicle (sim.launch is headless by default) -->
   <arg name="rviz_config" default="$(find romeo)/rviz/romeo.rviz"/>  <!-- written for romeo1; see robot_rviz -->
@@ -72,6 +73,7 @@
         args="load romeo/SimClock $(arg ns)/manager" output="screen">
     <param name="real_time_factor" type="double" value="$(arg real_time_factor)"/>
     <param name="autostart" value="$(arg autostart)"/>
+    <param name="clock_period" type="double" value="$(arg clock_period)"/>
     <param name="wait_for" type="int" value="$(eval 2 + int(truth_tf) + int(laser) + int(sonar) + int(gps) + int(gyro)
                                                 + int(scenario != '') + int(paths) + int(actors != 'none'))"/>
     <param name="join_timeout" type="double" value="$(arg join_timeout)"/>

@@ -212,6 +212,8 @@ add_dependencies(test_bad_fleet fleet_manager)
 foreach(t path_follower_reach path_follower_stop)
   add_rostest(test/ros/${t}.test DEPENDENCIES romeo_nodelets path_follower ${PROJECT_NAME}_generate_messages_py)
 endforeach()
+# The example scenarios through the runner, each with its expected verdict (config/scenarios/, docs/scenarios.md).
+add_rostest(test/ros/scenarios.test DEPENDENCIES romeo_nodelets path_follower ${PROJECT_NAME}_generate_messages_py)
 target_compile_definitions(test_bad_actors PRIVATE ROMEO_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 add_dependencies(test_bad_actors fleet_manager)
 add_dependencies(test_benchmark_consumers fleet_manager sensor_consumer)

@@ -1,5 +1,7 @@
 # pedestrian_crossing.yaml with the safety stop off: the vehicle drives into the crossing person. Expected to
-# fail no_collision (and only that: after the contact the person walks on and the vehicle drives to the goal).
+# fail no_collision, and with it reach_goal: the runner ends a seed at its first collision (its verdict is
+# final then), so the goal is not reached in it. (With `--run-on-after-collision` the person walks on and the
+# vehicle reaches the goal: only no_collision fails; run it so with `--expect no_collision`.)
 name: pedestrian_crossing_no_stop
 world: $(find romeo)/maps/campus.bt
 actors: $(find romeo)/config/scenarios/actors/pedestrian_crossing.yaml
@@ -17,4 +19,4 @@ criteria:
   no_collision: true
   max_cross_track_error: 0.3
   max_speed: 2.2
-expect: [no_collision]
+expect: [no_collision, reach_goal]

@@ -143,7 +143,7 @@ class Simulation:
         answer = rospy.ServiceProxy(self._service("reset"), _reset_type())(use_seed=True, seed=seed)
         if not answer.success:
             raise RuntimeError("%s seed %d: %s" % (self._service("reset"), seed, answer.message))
-        self._start = answer.start.to_sec()
+        self._start = answer.held_at.to_sec()
         self._rec.start(self._start)
         resumed = rospy.ServiceProxy(self._service("resume"), Trigger)()
         if not resumed.success:
