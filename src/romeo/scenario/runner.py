@@ -28,7 +28,7 @@ def parse_args(argv):
     run.add_argument("--seeds", type=_count, help="run seeds 0..N-1 instead of the file's")
     run.add_argument("--real-time-factor", type=float, default=0.0, help="0 (default): flat out")
     run.add_argument("--report", help="the report folder (default: ./scenario_reports/<name>)")
-    run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only the failing")
+    run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only of those that failed a criterion")
     run.add_argument("--junit", help="write JUnit XML here")
     run.add_argument("--gtest_output", help="xml:FILE, as rostest passes it: the JUnit file")
     run.add_argument("--text", action="store_true", help=argparse.SUPPRESS)  # rostest --text: ours is text anyway
@@ -126,7 +126,8 @@ def run(args):
             seconds[seed] = time.monotonic() - t0
             results[seed] = criteria.evaluate(scenario, track)
             bad = [r.name for r in results[seed] if r.passed == (r.name in expected)]
-            if bad or args.all_reports:
+            # A picture of every seed that failed a criterion (expected or not: the report shows where), or of all.
+            if bad or args.all_reports or any(not r.passed for r in results[seed]):
                 report.write_seed(os.path.join(report_dir, "seed_%d.png" % seed), scenario, track, results[seed],
                                   obstacles)
             line = "seed %d: %s, %.2f s simulated (%s) in %.2f s" % (
