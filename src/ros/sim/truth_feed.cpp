@@ -21,8 +21,11 @@ TruthFeed::TruthFeed(ros::NodeHandle nh, ManagerContext& context, const std::str
   , queue_(nh.getCallbackQueue())
   , member_(context.barrier.reservePeriodic(name, nh.getNamespace(), period, BarrierMember::probe(&queue_)))
 {
-  truth_sub_ = queue_.handle(nh).subscribe("ground_truth", 100, &TruthFeed::truthCb, this,
-                                           ros::TransportHints().tcpNoDelay());
+  // Under this manager's clock the subscription is never used (scheduled() drops it): a component that a
+  // reset rebuilds, once the clock runs, does not make one (two master calls per sensor and reset).
+  if (!context_.barrier.claimed())
+    truth_sub_ = queue_.handle(nh).subscribe("ground_truth", 100, &TruthFeed::truthCb, this,
+                                             ros::TransportHints().tcpNoDelay());
   // Last, with member_ already set: the clock may hand out a time (and a worker run it) at once.
   context_.barrier.activate(member_, [this](double t) {
     queueCall(&queue_, ownerId(this), [this, t] {
