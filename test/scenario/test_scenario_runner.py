@@ -46,7 +46,7 @@ class Launch(unittest.TestCase):
         args = arguments(command)
         self.assertEqual(set(args) - declared("sim.launch"), set())
         self.assertEqual(args, {"robot_id": "3", "x": "1.5", "y": "-2.0", "orientation_deg": "90.0",
-                                "use_sim_time": "true", "real_time_factor": "0", "autostart": "false",
+                                "use_sim_time": "true", "real_time_factor": "0", "autostart": "false", "clock_period": "0.05",
                                 "seed": "7", "world": "/w/campus.bt", "actors": "none",
                                 "participants": "[/guidance]"})
 
