@@ -74,38 +74,21 @@ RunControl::Answer RunControl::reset(const std::optional<std::uint64_t>& seed)
   reset_asked_ = true;
   reset_seed_ = seed;
   changed_.notify_all();
-  Answer a;
-  const auto timeout = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(config_.control_timeout));
-  const auto asked = SteadyClock::now();
-  while (true)
-  {
-    if (shutdown_)
-    {
-      a.message = "the clock is shutting down";
-      return a;
-    }
+  return waitLocked(lock, "the reset stays requested", [&](Answer& a) {
     if (runs_ > run && held_ && held_at_ == 0)
     {
       a.ok = reset_problems_.empty();
       a.held = 0;
       a.message = a.ok ? "started over" : "started over, but " + reset_problems_;
-      return a;
+      return true;
     }
     if (runs_ > run && stop_at_ != 0)
     {
       a.message = "started over, but superseded before the new run's first tick held";
-      return a;
+      return true;
     }
-    if (SteadyClock::now() - std::max(progress_at_, asked) > timeout)
-    {
-      a.message = "the clock has made no progress for " + std::to_string(config_.control_timeout) +
-                  " s (control_timeout; time not started yet, or held by a member of the lockstep: its hold report "
-                  "names it); the reset stays requested";
-      return a;
-    }
-    changed_.wait_for(lock, std::chrono::milliseconds(50));
-  }
+    return false;
+  });
 }
 
 std::int64_t RunControl::nextHoldableLocked() const
@@ -170,8 +153,30 @@ RunControl::Answer RunControl::step(std::int64_t n)
 RunControl::Answer RunControl::waitHeldLocked(std::unique_lock<std::mutex>& lock, std::int64_t target,
                                               std::int64_t from)
 {
+  Answer answer = waitLocked(lock, "the hold at tick " + std::to_string(target) + " stays requested", [&](Answer& a) {
+    if (held_ && held_at_ == target && stop_at_ == target)
+    {
+      a.ok = true;
+      a.held = target;
+      return true;
+    }
+    if (stop_at_ != target)
+    {
+      a.message = "superseded before tick " + std::to_string(target) + " was reached: " +
+                  (stop_at_ == kFree ? std::string("resumed") : "now holding at tick " + std::to_string(stop_at_));
+      return true;
+    }
+    return false;
+  });
+  answer.from = from;
+  return answer;
+}
+
+template <typename Settled>
+RunControl::Answer RunControl::waitLocked(std::unique_lock<std::mutex>& lock, const std::string& stays,
+                                          Settled settled)
+{
   Answer a;
-  a.from = from;
   const auto timeout = std::chrono::duration_cast<SteadyClock::duration>(
       std::chrono::duration<double>(config_.control_timeout));
   const auto asked = SteadyClock::now();
@@ -182,24 +187,13 @@ RunControl::Answer RunControl::waitHeldLocked(std::unique_lock<std::mutex>& lock
       a.message = "the clock is shutting down";
       return a;
     }
-    if (held_ && held_at_ == target && stop_at_ == target)
-    {
-      a.ok = true;
-      a.held = target;
+    if (settled(a))
       return a;
-    }
-    if (stop_at_ != target)
-    {
-      a.message = "superseded before tick " + std::to_string(target) + " was reached: " +
-                  (stop_at_ == kFree ? std::string("resumed") : "now holding at tick " + std::to_string(stop_at_));
-      return a;
-    }
-    const auto now = SteadyClock::now();
-    if (now - std::max(progress_at_, asked) > timeout)
+    if (SteadyClock::now() - std::max(progress_at_, asked) > timeout)
     {
       a.message = "the clock has made no progress for " + std::to_string(config_.control_timeout) +
                   " s (control_timeout; time not started yet, or held by a member of the lockstep: its hold report "
-                  "names it); the hold at tick " + std::to_string(target) + " stays requested";
+                  "names it); " + stays;
       return a;
     }
     changed_.wait_for(lock, std::chrono::milliseconds(50));

@@ -89,6 +89,10 @@ private:
   /// Waits until the clock holds at target, the request is superseded (stop_at_ no longer target), the clock
   /// makes no progress for control_timeout, or shutdown (called with the lock held).
   Answer waitHeldLocked(std::unique_lock<std::mutex>& lock, std::int64_t target, std::int64_t from);
+  /// The wait of every request: until settled(answer) says it is decided (filling it in), shutdown, or
+  /// control_timeout without progress (then the answer says so, and what `stays` requested).
+  template <typename Settled>
+  Answer waitLocked(std::unique_lock<std::mutex>& lock, const std::string& stays, Settled settled);
 
   RunControlConfig config_;
   mutable std::mutex mutex_;
