@@ -43,6 +43,13 @@ class EveryMessage(unittest.TestCase):
             master = rosgraph.masterapi.Master(rospy.get_name())
             self.assertTrue(wait_for(lambda: sum(1 for t, subs in master.getSystemState()[1]
                                                  if "/guidance" in subs and t.startswith("/romeo1/")) == 12, 30.0))
+            # ... and connected: registered is not yet connected, and flat out the whole run can be over
+            # before a late link is up (the manager's bus info lists its links to the guidance).
+            manager = xmlrpc.client.ServerProxy(master.lookupNode("/romeo1/manager"))
+            self.assertTrue(wait_for(lambda: len({c[4] for c in manager.getBusInfo(rospy.get_name())[2]
+                                                  if c[1] == "/guidance" and c[2] == "o" and
+                                                  c[4].startswith("/romeo1/")}) == 12, 30.0),
+                            "the guidance's inputs did not all connect")
             t0 = time.monotonic()
             start_clock()
             self.assertTrue(wait_for(lambda: os.path.exists(STATS), 120.0), launch.output()[-3000:])
