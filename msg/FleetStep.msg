@@ -2,6 +2,8 @@
 # several managers: docs/fleets.md). Per vehicle i: ids[i], boxes[6i..6i+5], poses[12i..12i+11], ...
 string manager          # the manager's node name
 float64 t               # s of simulated time: every vehicle stepped to t, every consumer within the lag
+uint32 run              # the run t belongs to (FleetAdvance.run)
+string reset_problems   # what this manager could not rebuild when the run started over ("": everything)
 int32[] ids             # robot ids
 float64[] times         # s, the time of each vehicle's state (its latest at or before t)
 float64[] boxes         # m, base_link: min x, y, z, max x, y, z

@@ -197,6 +197,8 @@ add_dependencies(test_run_control romeo_nodelets ${PROJECT_NAME}_generate_messag
 romeo_quick_test_build(test_run_control)
 add_rostest(test/ros/run_control_rtf.test DEPENDENCIES test_run_control)
 add_rostest(test/ros/run_control_split.test DEPENDENCIES test_run_control fleet_manager)
+# Reset over a split fleet: both managers' streams replay the launch's, their head-on contact included.
+add_rostest(test/ros/reset_split.test DEPENDENCIES fleet_manager romeo_nodelets ${PROJECT_NAME}_generate_messages_py)
 # Guidance in the loop (rospy test nodes, test/ros/test_participant_*.py): exact participation (three
 # closed-loop runs the same bytes, the control differs, a killed participant stops time), topic
 # participation (commands applied at k + lag at factors 1, 10 and flat out, and an exact participant's late on

@@ -5,8 +5,14 @@ namespace romeo
 
 RemoteBodies::~RemoteBodies()
 {
+  clear();
+}
+
+void RemoteBodies::clear()
+{
   for (const auto& r : remote_)
     fleet_.remove(r.second.handle);
+  remote_.clear();
 }
 
 void RemoteBodies::take(const std::vector<OwnedState>& states)

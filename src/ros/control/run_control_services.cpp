@@ -18,8 +18,8 @@ RunControlConfig readRunControlConfig(const ros::NodeHandle& pnh)
 }
 
 RunControlServices::RunControlServices(ros::NodeHandle pnh, RunControl& control, double start_time, double step,
-                                       const std::string& log_name, const std::string& no_reset)
-  : control_(control), start_time_(start_time), step_(step), log_name_(log_name), no_reset_(no_reset)
+                                       const std::string& log_name)
+  : control_(control), start_time_(start_time), step_(step), log_name_(log_name)
 {
   pnh.setCallbackQueue(&queue_);
   pause_srv_ = pnh.advertiseService("pause", &RunControlServices::pauseCb, this);
@@ -88,12 +88,6 @@ bool RunControlServices::stepCb(StepSimulation::Request& req, StepSimulation::Re
 
 bool RunControlServices::resetCb(ResetSimulation::Request& req, ResetSimulation::Response& res)
 {
-  if (!no_reset_.empty())
-  {
-    res.message = no_reset_;
-    ROS_WARN("[%s] reset: %s", log_name_.c_str(), res.message.c_str());
-    return true;
-  }
   if (req.use_seed && req.seed > static_cast<std::uint32_t>(std::numeric_limits<int>::max()))
   {
     res.message = "seed must be 0 .. 2147483647 (a ROS int parameter, as the launch's seed), got " + std::to_string(req.seed);

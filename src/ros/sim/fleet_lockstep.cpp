@@ -114,8 +114,8 @@ void FleetLockstep::fail(const std::string& why)
 void FleetLockstep::doneCb(const FleetStep::ConstPtr& m)
 {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (m->t <= advanced_t_)
-    return;  // a repeat of a step already advanced
+  if (m->run != run_ || m->t <= advanced_t_)
+    return;  // a repeat of a step already advanced, or of a run the fleet has left
   const std::string refused = rounds_.report(m->manager, m->t, m->ids);
   if (!refused.empty())
   {
@@ -135,12 +135,28 @@ void FleetLockstep::advanceCb(const FleetAdvance::ConstPtr& m)
          config_.managers.front() + "': two clocks on /fleet_clock");
     return;
   }
-  if (!isClock() && m->t == advanced_t_ && !m->hold)
-    released_t_ = std::max(released_t_, m->t);  // the clock lets the fleet go on from a hold at t
-  if (isClock() || m->t <= advanced_t_)
+  if (isClock() || m->run < run_ || (m->run > run_ && !m->reset))
   {
     wake_.notify_all();
-    return;  // its own, or a repeat of one already taken
+    return;  // its own, or a repeat of a run this manager has left
+  }
+  if (m->reset)
+  {
+    // The clock's reset, repeated until the new run's first round: taken once, by the hold (waitRelease).
+    if (m->run > run_ && m->run > reset_to_)
+    {
+      reset_to_ = m->run;
+      reset_seed_ = m->use_seed ? std::optional<std::uint64_t>(m->seed) : std::nullopt;
+    }
+    wake_.notify_all();
+    return;
+  }
+  if (m->t == advanced_t_ && !m->hold)
+    released_t_ = std::max(released_t_, m->t);  // the clock lets the fleet go on from a hold at t
+  if (m->t <= advanced_t_)
+  {
+    wake_.notify_all();
+    return;  // a repeat of one already taken
   }
   advances_[m->t] = m;
   wake_.notify_all();
@@ -149,6 +165,9 @@ void FleetLockstep::advanceCb(const FleetAdvance::ConstPtr& m)
 void FleetLockstep::done(double t)
 {
   last_done_ = toFleetStep(self_, t, fleet_.statesAt(t, [this](int owner) { return !remote_.has(owner); }));
+  last_done_.run = run_;
+  last_done_.reset_problems = reset_problems_;  // the run's first report (and its repeats) only
+  reset_problems_.clear();
   if (triggers_)
     last_done_.triggers = triggers_->take();
   done_pub_.publish(last_done_);
@@ -249,9 +268,14 @@ bool FleetLockstep::advance(double t, const std::atomic<bool>& stop, bool hold)
     a->clock = self_;
     a->t = t;
     a->hold = hold;
+    a->run = run_;
     std::map<std::string, FleetStep>& round = reports_[t];
     for (const std::string& m : config_.managers)
+    {
       a->steps.push_back(round[m]);
+      if (m != self_ && !round[m].reset_problems.empty())
+        others_problems_ += (others_problems_.empty() ? "" : "; ") + m + ": " + round[m].reset_problems;
+    }
     reports_.erase(reports_.begin(), reports_.upper_bound(t));
     rounds_.drop(t);
     last_advance_ = a;
@@ -281,17 +305,71 @@ void FleetLockstep::release(double t)
   advance_pub_.publish(a);
 }
 
-bool FleetLockstep::waitRelease(double t, const std::atomic<bool>& stop)
+RunControl::Release FleetLockstep::waitRelease(double t, const std::atomic<bool>& stop)
 {
   // Held by the run control, not stalled: no hold report here (the clock's services say where it holds).
   std::unique_lock<std::mutex> lock(mutex_);
-  while (released_t_ < t)
+  while (released_t_ < t && reset_to_ <= run_)
   {
     if (!failure_.empty() || stop)
-      return false;
+      return RunControl::Release::Stop;
     wake_.wait_for(lock, std::chrono::milliseconds(50));
   }
-  return true;
+  if (reset_to_ <= run_)
+    return RunControl::Release::Run;
+  restartLocked(reset_to_);
+  return RunControl::Release::Reset;
+}
+
+void FleetLockstep::releaseReset(const std::optional<std::uint64_t>& seed)
+{
+  auto a = boost::make_shared<FleetAdvance>();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    a->clock = self_;
+    a->t = advanced_t_;
+    a->run = run_ + 1;
+    a->reset = true;
+    a->use_seed = seed.has_value();
+    a->seed = seed.value_or(0);
+    restartLocked(a->run);
+    others_problems_.clear();
+    last_advance_ = a;  // repeated until the new run's first round: a manager that missed it hears it again
+  }
+  advance_pub_.publish(a);
+}
+
+std::optional<std::uint64_t> FleetLockstep::resetSeed() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return reset_seed_;
+}
+
+void FleetLockstep::restarted(const std::string& problems)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  reset_problems_ = problems;
+}
+
+std::string FleetLockstep::othersResetProblems() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return others_problems_;
+}
+
+void FleetLockstep::restartLocked(std::uint32_t run)
+{
+  // Reports and advances of the old run that are still on their way are dropped by their run number.
+  run_ = run;
+  reports_.clear();
+  advances_.clear();
+  rounds_ = LockstepRounds(config_.managers);
+  advanced_t_ = -1.0;
+  released_t_ = -1.0;
+  holds_ = false;
+  last_done_ = FleetStep();
+  // The other managers' vehicles enter again with their start states, from the new run's first round.
+  remote_.clear();
 }
 
 void FleetLockstep::take(const FleetAdvance& a)

@@ -65,9 +65,7 @@ SimClock::SimClock(ros::NodeHandle pnh, ManagerContext& context, const SimClockC
     participation_ = std::make_unique<Participation>(context, config_.participation, config_.step,
                                                      config_.fleet.join_timeout, config_.fleet.stall_report, log_name);
   if (!fleet_ || fleet_->isClock())
-    services_ = std::make_unique<RunControlServices>(
-        pnh, control_, config_.start_time, config_.step, log_name,
-        fleet_ ? "reset is not available for a fleet split over managers (docs/topics.md#run-time-control)" : "");
+    services_ = std::make_unique<RunControlServices>(pnh, control_, config_.start_time, config_.step, log_name);
   else if (!config_.participation.topics.empty() || !config_.participation.participants.empty())
     ROS_WARN("[%s] wait_for_topics and participants are the fleet clock's (%s): ignored here", log_name.c_str(),
              config_.fleet.managers.front().c_str());
@@ -154,6 +152,16 @@ void SimClock::run()
         break;
       holds = holds || fleet_->holds();
     }
+    // A new run's first round is complete (every manager rebuilt): the reset answers at its hold.
+    if (restart_problems_)
+    {
+      std::string problems = *restart_problems_;
+      const std::string others = fleet_ ? fleet_->othersResetProblems() : "";
+      if (!others.empty())
+        problems += (problems.empty() ? "" : "; ") + others;
+      control_.restarted(problems);
+      restart_problems_.reset();
+    }
     // Every vehicle has completed t: the sensors due at t can take it from the registry now.
     barrier.dispatch(t);
     if (participation_)
@@ -193,7 +201,7 @@ void SimClock::run()
 RunControl::Release SimClock::holdAfter(std::int64_t k, double t)
 {
   if (fleet_ && !fleet_->isClock())
-    return fleet_->waitRelease(t, stop_) ? RunControl::Release::Run : RunControl::Release::Stop;
+    return fleet_->waitRelease(t, stop_);
   // What t caused in this manager (sensor casts, odometry, consumers) is published before the pause answers.
   while (!stop_ && !barrier_.waitIdle(0.1))
   {
@@ -210,11 +218,15 @@ void SimClock::startOver(double t0)
   // to a vehicle of the new one.
   if (participation_)
     participation_->settle(stop_);
+  const bool clock = !fleet_ || fleet_->isClock();
+  const std::optional<std::uint64_t> asked = clock ? control_.resetSeed() : fleet_->resetSeed();
+  if (fleet_ && clock)
+    fleet_->releaseReset(asked);  // the other managers start over alongside this one
   barrier_.restart(t0);
   context_.actor_triggers.reset();  // a trigger asked in the old run does not fire in the new one
   // Every resettable component is built anew (the vehicles post their start poses at t0), in load order.
   const auto rebuild_start = std::chrono::steady_clock::now();
-  const std::vector<std::string> failed = context_.resets.resetAll(control_.resetSeed());
+  const std::vector<std::string> failed = context_.resets.resetAll(asked);
   const double rebuild_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - rebuild_start).count();
   std::string problems;
@@ -222,6 +234,8 @@ void SimClock::startOver(double t0)
     problems += (problems.empty() ? "" : "; ") + f;
   if (!problems.empty())
     ROS_ERROR("[%s] reset: not rebuilt (they keep their state): %s", log_name_.c_str(), problems.c_str());
+  if (fleet_)
+    fleet_->restarted(problems);
   if (participation_)
     participation_->restart(t0);
   barrier_.setTime(t0);
@@ -231,7 +245,8 @@ void SimClock::startOver(double t0)
   ROS_INFO("[%s] simulated time starts over at %.3f s (%zu components rebuilt in %.0f ms of wall time, seed %s)",
            log_name_.c_str(), t0, context_.resets.size() - failed.size(), rebuild_ms,
            seed ? std::to_string(*seed).c_str() : "of the launch");
-  control_.restarted(problems);
+  if (clock)
+    restart_problems_ = problems;  // the reset answers once the new run's first round is complete
 }
 
 void SimClock::reportLateJoins()

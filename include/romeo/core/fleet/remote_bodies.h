@@ -25,6 +25,8 @@ public:
 
   /// Adds each owner not seen yet (with its box) and posts each state newer than the one it has.
   void take(const std::vector<OwnedState>& states);
+  /// Takes every body out of the registry (a reset: the new run's reports add them again).
+  void clear();
   /// True for a vehicle another manager reported.
   bool has(int owner) const { return remote_.count(owner) != 0; }
 

@@ -26,9 +26,8 @@ class RunControlServices
 {
 public:
   /// control: the clock's (outlives this); tick k is the simulated time start_time + k * step (s).
-  /// no_reset: why this clock cannot reset ("" when it can): a reset is then refused with it.
   RunControlServices(ros::NodeHandle private_nh, RunControl& control, double start_time, double step,
-                     const std::string& log_name, const std::string& no_reset = "");
+                     const std::string& log_name);
   ~RunControlServices();
 
 private:
@@ -40,7 +39,7 @@ private:
 
   RunControl& control_;
   double start_time_, step_;
-  std::string log_name_, no_reset_;
+  std::string log_name_;
   ros::CallbackQueue queue_;
   ros::ServiceServer pause_srv_, resume_srv_, step_srv_, reset_srv_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;

@@ -5,16 +5,21 @@
 // t. The others' vehicles enter this manager's FleetRegistry before its sensors cast at t (casts take the
 // states strictly before their time), so lasers and sonars see every vehicle of the fleet as one manager
 // would. The actors' topic triggers ride along (TriggerRequests): each report carries what its manager heard
-// since its last, and every manager triggers the actors of all reports at t. ROS messages on the shared
+// since its last, and every manager triggers the actors of all reports at t. A reset (run control) is the
+// clock's release of a hold that tells every manager to start over: each rebuilds its own components, and
+// the new run's first round is complete once every manager has reported its start (with what it could not
+// rebuild); messages carry their run, so nothing of the old run reaches the new one. ROS messages on the shared
 // master, nothing else; each report is repeated until answered, so a manager that connects late loses nothing. Times: seconds of simulated time; timeouts in wall seconds.
 #ifndef ROMEO_ROS_SIM_FLEET_LOCKSTEP_H
 #define ROMEO_ROS_SIM_FLEET_LOCKSTEP_H
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +29,7 @@
 #include "romeo/FleetAdvance.h"
 #include "romeo/FleetStep.h"
 #include "romeo/core/actors/trigger_requests.h"
+#include "romeo/core/control/run_control.h"
 #include "romeo/core/fleet/fleet_registry.h"
 #include "romeo/core/fleet/remote_bodies.h"
 #include "romeo/core/time/lockstep_rounds.h"
@@ -65,8 +71,22 @@ public:
   bool holds() const { return holds_; }
   /// The clock, held at t, lets the fleet go on: the advance of t again, with hold false.
   void release(double t);
-  /// The other managers, held at t: waits for the clock's release of t. False if stopped or failed.
-  bool waitRelease(double t, const std::atomic<bool>& stop);
+  /// The other managers, held at t: waits for the clock's release of t. Run: go on; Reset: start over
+  /// (resetSeed(), then restarted()); Stop: stopped or failed.
+  RunControl::Release waitRelease(double t, const std::atomic<bool>& stop);
+
+  // --- reset (the fleet's clock only, when the run control says Reset at a hold) ---
+  /// The clock, held: every manager starts over (seed: the new base seed, none: the one in force). From now
+  /// on the fleet's rounds are the new run's: this manager's, once restarted(), and the others' reports.
+  void releaseReset(const std::optional<std::uint64_t>& seed);
+  /// The other managers, after waitRelease() said Reset: the seed the clock's reset asked for.
+  std::optional<std::uint64_t> resetSeed() const;
+  /// This manager has rebuilt its components for the new run (problems: what it could not, "" when
+  /// everything): its first report says so.
+  void restarted(const std::string& problems);
+  /// The clock, after the new run's first round: what the other managers could not rebuild ("manager:
+  /// problems; ...", "" when everything was).
+  std::string othersResetProblems() const;
 
 private:
   void doneCb(const FleetStep::ConstPtr& m);
@@ -74,6 +94,7 @@ private:
   void fail(const std::string& why);  ///< call with mutex_ held
   void take(const FleetAdvance& a);   ///< the others' states into the registry (clock thread)
   std::string absent(const std::vector<std::string>& managers) const;
+  void restartLocked(std::uint32_t run);  ///< the protocol's state of a new run (call with mutex_ held)
   std::vector<std::string> advancers() const;  ///< the nodes publishing /fleet_clock/advance, but this one
 
   FleetLockstepConfig config_;
@@ -83,7 +104,7 @@ private:
   std::string self_, log_name_;
   FleetStep last_done_;        ///< repeated until the fleet advances past it
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::condition_variable wake_;
   LockstepRounds rounds_;                                   ///< the clock's
   std::map<double, std::map<std::string, FleetStep>> reports_;  ///< the clock's: by time, by manager
@@ -93,6 +114,11 @@ private:
   double released_t_ = -1.0;                                ///< the last hold the clock released
   bool holds_ = false;                                      ///< the advance taken last says hold (clock thread)
   std::string failure_;
+  std::uint32_t run_ = 0;                                   ///< the run this manager is in
+  std::uint32_t reset_to_ = 0;                              ///< the others': the run a reset release asked for
+  std::optional<std::uint64_t> reset_seed_;                 ///< the others': its seed
+  std::string reset_problems_;                              ///< this manager's, reported with the run's rounds
+  std::string others_problems_;                             ///< the clock's: the others', from the run's first round
 
   ros::NodeHandle nh_;
   ros::CallbackQueue queue_;  ///< its own, so that the clock thread's waits never hold a worker

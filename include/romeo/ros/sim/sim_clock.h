@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -67,8 +68,9 @@ private:
   /// Run control: tick k at t is complete and the fleet holds after it; returns when released (false:
   /// stopping). Everything of t is out when the services answer: the manager's queues are idle.
   RunControl::Release holdAfter(std::int64_t k, double t);
-  /// Run control's reset, at a hold: the participants settle, every resettable component is rebuilt, time
-  /// goes back to t0 (s) and the barrier starts over there.
+  /// Run control's reset, at a hold: the participants settle, every resettable component is rebuilt (in
+  /// every manager of a split fleet: the clock's release tells the others), time goes back to t0 (s) and
+  /// the barrier starts over there.
   void startOver(double t0);
 
   ManagerContext& context_;
@@ -83,6 +85,7 @@ private:
   ros::ServiceServer start_srv_;
   std::atomic<bool> started_;
   std::atomic<bool> stop_{ false };
+  std::optional<std::string> restart_problems_;   ///< the clock thread's: set by a reset until its first round
   std::thread thread_;
 };
 
