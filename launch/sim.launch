@@ -26,6 +26,8 @@
   <arg name="overrides" default=""/>            <!-- {<nodelet>: {<parameter>: value}} YAML over config/*.yaml, e.g. config/seed_timing.yaml -->
   <arg name="ns" default="romeo$(arg robot_id)"/>
   <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics (docs/diagnostics.md); 0: none -->
+  <arg name="robot_state_publisher" default="false"/>  <!-- true: the link frames from a robot_state_publisher process
+                                                            instead of romeo/JointTf in the manager -->
   <!-- with use_sim_time, nodes outside the simulation in its lockstep (docs/fleets.md, "Guidance in the loop"):
        topics the clock waits for, e.g. "[{topic: /romeo1/cmd, period: 0.05, lag: 0.05}]", and exact
        participants (node names) it waits for before time starts, e.g. "[/guidance]" -->
@@ -62,6 +64,7 @@
     <arg name="overrides" value="$(arg overrides)"/>
     <arg name="ns" value="$(arg ns)"/>
     <arg name="diagnostic_period" value="$(arg diagnostic_period)"/>
+    <arg name="robot_state_publisher" value="$(arg robot_state_publisher)"/>
   </include>
 
   <!-- Time starts once every nodelet of the vehicle is in the lockstep barrier (so that runs replay):

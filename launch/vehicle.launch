@@ -22,6 +22,10 @@
   <arg name="overrides" default=""/>
   <arg name="ns" default="romeo$(arg robot_id)"/>
   <arg name="diagnostic_period" default="1.0"/>  <!-- s between reports on /diagnostics; 0: none -->
+  <!-- The link frames (fixed joints on /tf_static, steering and wheels on /tf from joint_states): romeo/JointTf
+       in the manager, or with true a robot_state_publisher process. Debian's robot_state_publisher asks the
+       master for tf_prefix three times per joint_states message, which flat out keeps rosmaster busy. -->
+  <arg name="robot_state_publisher" default="false"/>
 
   <group ns="$(arg ns)">
     <param name="robot_description" textfile="$(find romeo)/urdf/romeo.urdf"/>
@@ -94,7 +98,10 @@
       <param name="robot_id" type="int" value="$(arg robot_id)"/>
     </node>
 
-    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <node unless="$(arg robot_state_publisher)" pkg="nodelet" type="nodelet" name="joint_tf"
+          args="load romeo/JointTf $(arg manager)" output="screen"/>
+    <node if="$(arg robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
+          name="robot_state_publisher">
       <param name="tf_prefix" value="$(arg ns)"/>
       <!-- Above the joint_states rate, so that it never drops one (it throttles by ROS time). -->
       <param name="publish_frequency" value="100.0"/>
