@@ -225,6 +225,17 @@ class Recording(unittest.TestCase):
                 rec.actors(1.0 + 0.01 * k, [("walker", 0.0, 0.01 * k)], k)
             self.assertEqual(len(rec.finish().actors.get("walker", [])), want)
 
+    def test_the_launchs_own_start_is_superseded_by_the_reset(self):
+        # The first seed of a launch: what the guidance answered at the launch's start arrives after begin(),
+        # then the reset's run starts at the same time: the seed is the reset's run, as after any other seed.
+        rec = Recorder(scenario(), stop_at_collision=False)
+        rec.begin(0, fresh=True)
+        rec.command(1.0, 0.0, 0.0, 0)
+        rec.start(1.0)
+        rec.command(1.0, 0.0, 0.0, 1)
+        rec.command(1.05, 0.5, 0.0, 2)
+        self.assertEqual([(round(t, 9), v, c) for t, v, c in rec.finish().cmd], [(0.0, 0.0, 0.0), (0.05, 0.5, 0.0)])
+
     def test_a_seed_shorter_than_a_period_is_told_by_the_numbers(self):
         rec = Recorder(scenario(), stop_at_collision=False)
         self.seed(rec, 0, 1.0)

@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ElementTree
 import yaml
 
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
-from romeo.scenario import report, runner, schema, world_plan
+from romeo.scenario import jobs, outcome, report, runner, schema, world_plan
 from romeo.scenario.criteria import Result
 from romeo.scenario.processes import sim_command, sut_command
 from romeo.scenario.track import Track
@@ -143,5 +143,33 @@ class Report(unittest.TestCase):
             self.assertGreater(os.path.getsize(path), 20000)
 
 
+class Jobs(unittest.TestCase):
+    def test_seeds_are_dealt_round_robin_to_the_jobs(self):
+        self.assertEqual(jobs.split([4, 5, 6, 7, 8], 2), [[4, 6, 8], [5, 7]])
+        self.assertEqual(jobs.split([1, 2], 3), [[1], [2]])  # no empty job
+
+    def test_a_job_runs_the_runner_on_its_seeds_with_the_options_given(self):
+        args = runner.parse_args(["run", "f.yaml", "--jobs", "2", "--expect", "no_collision", "--all-reports"])
+        cmd = jobs.worker_command("/a/f.yaml", [1, 3], "/r/o.jsonl", "/r/logs", runner._passthrough(args, "/r"))
+        i = cmd.index("run")
+        self.assertEqual(cmd[i:i + 8], ["run", "/a/f.yaml", "--seed-list", "1,3", "--outcomes", "/r/o.jsonl", "--logs",
+                                        "/r/logs"])
+        self.assertIn("--all-reports", cmd)
+        self.assertEqual(cmd[cmd.index("--expect") + 1], "no_collision")
+        self.assertEqual(cmd[cmd.index("--report") + 1], "/r")
+
+    def test_an_outcome_goes_through_its_json_line_unchanged(self):
+        tr = Track(7)
+        tr.gt = [(0.0, 1.0, 2.0, 0.5, 1.0, 0.0), (0.01, 1.01, 2.0, 0.5, 1.0, 0.1)]
+        tr.end, tr.end_reason = 0.01, "goal"
+        rs = [Result("min_clearance", False, float("inf"), None, "m"), Result("reach_goal", True, 0.01, 0.01, "ok")]
+        back = outcome.loads(outcome.dumps(outcome.of_seed(7, tr, rs, 1.5)))
+        self.assertEqual([vars(r) for r in outcome.results_of(back)], [vars(r) for r in rs])
+        self.assertEqual((back["seed"], back["end"], back["end_reason"], back["seconds"]), (7, 0.01, "goal", 1.5))
+        self.assertEqual(back["track_sha1"], outcome.track_digest(tr))
+        tr.gt[1] = (0.01, 1.01, 2.0, 0.5, 1.0, 0.1 + 1e-15)  # one bit: another digest
+        self.assertNotEqual(back["track_sha1"], outcome.track_digest(tr))
+
+
 if __name__ == "__main__":
-    sys.exit(unit_main.main("romeo.scenario_runner", [Launch, Verdict, Report], __doc__))
+    sys.exit(unit_main.main("romeo.scenario_runner", [Launch, Verdict, Report, Jobs], __doc__))

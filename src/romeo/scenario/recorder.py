@@ -5,7 +5,8 @@ a seed, or the time limit). Called from the subscribers' threads; the runner wai
 A reset restarts simulated time and the messages' header.seq, so a message of the seed before may still
 arrive after the next seed has begun. Each topic has one publisher, and a link delivers in order, with stamps
 and seq increasing: on each topic, the seed's messages are those from the first one whose stamp or seq is
-not above the message before it (time went back to the start) on. A topic without a message before the seed
+not above the message before it (time went back to the start) on, or from a later one whose stamp is not
+above the one before (the launch's own start, then the reset's). A topic without a message before the seed
 takes its first message as the seed's; collisions are sparse and taken as they come. The runner begins a
 seed before it asks for the reset, so whatever the reset publishes counts for the new seed; and before a
 reset it holds the clock and waits until ground_truth, clearance and dcx have arrived up to the hold
@@ -64,6 +65,10 @@ class Recorder:
             if not went_back:
                 return False  # the seed before's, still on its way
             self._in_seed.add(topic)
+        elif gated and prev is not None and stamp <= prev[0]:
+            # Time went back again: what came before was the launch's own start, superseded by the reset (the
+            # first seed of a launch); the seed's messages start here, as after any other reset.
+            self._rows.pop(topic, None)
         return self._end_stamp is None or stamp <= self._end_stamp + 1e-9
 
     def _end(self, stamp, reason):

@@ -12,7 +12,7 @@ import time
 
 import rospkg
 
-from romeo.scenario import criteria, junit, report, schema, world_plan
+from romeo.scenario import criteria, jobs, junit, outcome, report, schema, world_plan
 from romeo.scenario.processes import Processes, sim_command, sut_command, sut_nodes
 from romeo.scenario.recorder import Recorder
 
@@ -27,6 +27,8 @@ def parse_args(argv):
     run.add_argument("file")
     run.add_argument("--seeds", type=_count, help="run seeds 0..N-1 instead of the file's")
     run.add_argument("--real-time-factor", type=float, default=0.0, help="0 (default): flat out")
+    run.add_argument("--jobs", type=_count, default=1,
+                     help="split the seeds over N simulators, each with a roscore of its own (default 1)")
     run.add_argument("--report", help="the report folder (default: ./scenario_reports/<name>)")
     run.add_argument("--all-reports", action="store_true", help="a picture of every seed, not only of those that failed a criterion")
     run.add_argument("--junit", help="write JUnit XML here")
@@ -37,6 +39,10 @@ def parse_args(argv):
                      "(default: the nodes of the system under test's launch file; [] for none)")
     run.add_argument("--run-on-after-collision", action="store_true",
                      help="with no_collision, run a seed on after a collision (default: it ends there)")
+    # A job of --jobs (jobs.py): its seeds, where its outcomes and its processes' logs go.
+    run.add_argument("--seed-list", help=argparse.SUPPRESS)
+    run.add_argument("--outcomes", help=argparse.SUPPRESS)
+    run.add_argument("--logs", help=argparse.SUPPRESS)
     sub.add_parser("check", help="validate scenario files").add_argument("files", nargs="+")
     return ap.parse_args(argv)
 
@@ -91,18 +97,43 @@ def verdict_ok(results_by_seed, expected):
     return all(r.passed == (r.name not in expected) for rs in results_by_seed.values() for r in rs)
 
 
+def _seed_line(seed, o, expected):
+    results = outcome.results_of(o)
+    bad = [r.name for r in results if r.passed == (r.name in expected)]
+    line = "seed %d: %s, %.2f s simulated (%s) in %.2f s" % (
+        seed, "as expected" if not bad else "UNEXPECTED " + ", ".join(bad), o["end"], o["end_reason"], o["seconds"])
+    for r in results:
+        if not r.passed:
+            line += "\n  " + r.message
+    return line
+
+
+def _passthrough(args, report_dir):
+    """The options a job of --jobs runs with, as one runner was given them."""
+    out = ["--real-time-factor", repr(args.real_time_factor), "--report", report_dir]
+    if args.expect is not None:
+        out += ["--expect", args.expect]
+    if args.participants is not None:
+        out += ["--participants", args.participants]
+    return out + ["--all-reports"] * args.all_reports + ["--run-on-after-collision"] * args.run_on_after_collision
+
+
 def run(args):
     scenario = schema.load(args.file, _resolver)
     if args.seeds is not None:
         scenario.seeds = list(range(args.seeds))
+    if args.seed_list:
+        scenario.seeds = [int(s) for s in args.seed_list.split(",")]
     expected = _expected(args, scenario)
     junit_path = args.junit or (args.gtest_output[4:] if args.gtest_output and
                                 args.gtest_output.startswith("xml:") else None)
     report_dir = args.report or os.path.join("scenario_reports", scenario.name)
+    if args.jobs > 1 and len(scenario.seeds) > 1:
+        return _run_jobs(args, scenario, expected, junit_path, report_dir)
     from rospy.exceptions import ROSException  # rospy and romeo's messages only when running
     from romeo.scenario.ros_io import Simulation
-    procs = Processes(os.path.join(report_dir, "logs"))
-    results, seconds, error = {}, {}, None
+    procs = Processes(args.logs or os.path.join(report_dir, "logs"))
+    results, seconds, outcomes, error = {}, {}, {}, None
     try:
         procs.ensure_master()
         participants = sut_nodes(scenario) if args.participants is None else _participants(args.participants)
@@ -125,29 +156,65 @@ def run(args):
             track = sim.run_seed(seed, PROGRESS_TIMEOUT, lambda: procs.check("seed %d" % seed))
             seconds[seed] = time.monotonic() - t0
             results[seed] = criteria.evaluate(scenario, track)
+            outcomes[seed] = outcome.of_seed(seed, track, results[seed], seconds[seed])
             bad = [r.name for r in results[seed] if r.passed == (r.name in expected)]
             # A picture of every seed that failed a criterion (expected or not: the report shows where), or of all.
             if bad or args.all_reports or any(not r.passed for r in results[seed]):
                 report.write_seed(os.path.join(report_dir, "seed_%d.png" % seed), scenario, track, results[seed],
                                   obstacles)
-            line = "seed %d: %s, %.2f s simulated (%s) in %.2f s" % (
-                seed, "as expected" if not bad else "UNEXPECTED " + ", ".join(bad), track.end, track.end_reason,
-                seconds[seed])
-            for r in results[seed]:
-                if not r.passed:
-                    line += "\n  " + r.message
-            _bar(k + 1, len(scenario.seeds), line)
+            if args.outcomes:
+                with open(args.outcomes, "a") as f:
+                    f.write(outcome.dumps(outcomes[seed]) + "\n")
+            _bar(k + 1, len(scenario.seeds), _seed_line(seed, outcomes[seed], expected))
         if sys.stdout.isatty():
             print()
     except (RuntimeError, ROSException) as e:  # ROSException: a service call that failed (rospy's own)
         error = str(e)
     finally:
         procs.stop()
+    if args.outcomes:  # a job of --jobs: the runner that started it reports
+        if error:
+            print("scenario %s: %s" % (scenario.name, error), file=sys.stderr)
+        return 2 if error else (0 if verdict_ok(results, expected) else 1)
+    return _finish(scenario, results, seconds, outcomes, expected, error, junit_path, report_dir)
+
+
+def _run_jobs(args, scenario, expected, junit_path, report_dir):
+    """--jobs: the seeds dealt to parallel workers (jobs.py); the table, JUnit and report as one runner's."""
+    sets = jobs.split(scenario.seeds, args.jobs)
+    workers = jobs.Jobs(os.path.abspath(args.file), sets, os.path.join(report_dir, "logs"),
+                        _passthrough(args, os.path.abspath(report_dir)))
+    results, seconds, outcomes = {}, {}, {}
+    print("scenario %s: %d seeds in %d jobs (a roscore, simulator and system under test each), %s" % (
+        scenario.name, len(scenario.seeds), len(sets),
+        "flat out" if args.real_time_factor == 0 else "real-time factor %g" % args.real_time_factor))
+    _bar(0, len(scenario.seeds), "")
+
+    def taken(o):
+        seed = o["seed"]
+        outcomes[seed], seconds[seed], results[seed] = o, o["seconds"], outcome.results_of(o)
+        _bar(len(results), len(scenario.seeds), _seed_line(seed, o, expected))
+    try:
+        workers.start()
+        error = workers.follow(taken)
+    finally:
+        workers.stop()
+    if sys.stdout.isatty():
+        print()
+    missing = [s for s in scenario.seeds if s not in results]
+    if missing and not error:
+        error = "no outcome for seed(s) %s" % ",".join(map(str, missing))
+    return _finish(scenario, results, seconds, outcomes, expected, error, junit_path, report_dir)
+
+
+def _finish(scenario, results, seconds, outcomes, expected, error, junit_path, report_dir):
+    """The table, table.txt, results.json and JUnit of the seeds run; the exit status."""
     if results:
         print(report.table(scenario, results))
     os.makedirs(report_dir, exist_ok=True)
     with open(os.path.join(report_dir, "table.txt"), "w") as f:
         f.write(report.table(scenario, results) + "\n")
+    outcome.write_all(os.path.join(report_dir, "results.json"), outcomes)
     cases = junit.cases(results, expected, seconds)
     if error:
         print("scenario %s: %s" % (scenario.name, error), file=sys.stderr)
