@@ -130,9 +130,19 @@ protected:
     const auto early = all.counts();
     if (!waitFor([&] { return all.quietFor() > 0.5; }, 10.0))
       FAIL() << "streams still publishing 10 s after the hold at " << at << ":" << changed(early, all.counts());
-    const auto before = all.counts();
+    auto before = all.counts();
+    const std::size_t clocks = clock_rec_->msgs().size();
     spinFor(1.0);
-    EXPECT_EQ(changed(before, all.counts()), "") << "published while held at " << at;
+    // /clock is latched and its publisher queues 10 messages per link: this node, which reads every topic,
+    // can get the held time's /clock after the quiet half second (seen 3 times in 90 runs on a loaded
+    // machine, never another time). What must not happen while held is time moving: /clock is checked on
+    // its values, every other topic on its count.
+    for (std::size_t i = clocks; i < clock_rec_->msgs().size(); ++i)
+      EXPECT_EQ(clock_rec_->msgs()[i]->clock, at) << "/clock moved while held";
+    auto after = all.counts();
+    before.erase("/clock");
+    after.erase("/clock");
+    EXPECT_EQ(changed(before, after), "") << "published while held at " << at;
     for (std::size_t i = 0; i < truth_.size(); ++i)
       EXPECT_EQ(truth_[i]->last().header.stamp, at) << vehicles_[i];
     if (clock_exact_)
