@@ -1,7 +1,8 @@
-// The casting scene's spatial index changes nothing: on random fleets of boxes (some overlapping, some
-// duplicated so that ties occur) in a small world, every ray gives bit for bit the surface that testing
-// the world and then every box in list order gives (the scene as it was before the index), with the grid
-// and with the index by direction from a viewpoint (rays from within its slack and from elsewhere).
+// The casting scene's spatial index changes nothing: on random fleets of boxes and cylinders (some
+// overlapping, some tilted, some duplicated so that ties occur) in a small world, every ray gives bit for
+// bit the surface that testing the world and then every body in list order gives (the scene as it was
+// before the index), with the grid and with the index by direction from a viewpoint (rays from within its
+// slack and from elsewhere).
 #include <cmath>
 #include <memory>
 #include <random>
@@ -100,6 +101,9 @@ std::vector<PlacedBox> randomFleet(std::mt19937_64& rng, int n, double spread)
     b.min = Eigen::Vector3d(-size(rng), -size(rng), 0.0);
     b.max = Eigen::Vector3d(size(rng), size(rng), size(rng));
     b.owner = i % 11;  // several boxes per owner
+    // Some upright or tilted cylinders (the radius half the x extent; wider than the box in y when the y
+    // extent is the smaller), as actors are cast.
+    b.cylinder = i % 4 == 1;
     out.push_back(b);
   }
   return out;

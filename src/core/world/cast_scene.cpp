@@ -159,39 +159,60 @@ CastScene::CastScene(const RayCaster* world, std::vector<PlacedBox> bodies, cons
     return;
   std::vector<Eigen::Vector2d> centres;
   std::vector<double> radii;
-  centres.reserve(prepared_.size());
-  radii.reserve(prepared_.size());
-  for (const Prepared& p : prepared_)
+  centres.reserve(bounds_.size());
+  radii.reserve(bounds_.size());
+  for (const Bound& p : bounds_)
   {
     centres.push_back(p.centre.head<2>());
-    radii.push_back(p.radius);
+    radii.push_back(p.disc);
   }
   view_ = ViewIndex(view.point.head<2>(), view.slack, centres, radii);
 }
 
 void CastScene::prepare()
 {
-  prepared_.reserve(bodies_.size());
+  bounds_.reserve(bodies_.size());
+  inverse_.reserve(bodies_.size());
   for (const PlacedBox& b : bodies_)
   {
-    Prepared p;
-    p.body_from_world = b.world_from_body.inverse();
+    Bound p;
+    inverse_.push_back(b.world_from_body.inverse());
     p.centre = b.world_from_body * (0.5 * (b.min + b.max));
     p.radius = 0.5 * (b.max - b.min).norm() * (1.0 + 1e-9) + kSlack;
-    prepared_.push_back(p);
+    // The disc: a cylinder's radius plus how far its tilted axis leans out; a box's farthest corner
+    // (the corners come in opposite pairs, so four of them).
+    const Eigen::Vector3d half = 0.5 * (b.max - b.min);
+    const Eigen::Matrix3d& r = b.world_from_body.linear();
+    double disc = 0.0;
+    if (b.cylinder)
+      disc = half.x() + std::hypot(r(0, 2), r(1, 2)) * half.z();
+    else
+    {
+      double far2 = 0.0;
+      for (const double sy : { -1.0, 1.0 })
+        for (const double sz : { -1.0, 1.0 })
+        {
+          const Eigen::Vector3d c = r * Eigen::Vector3d(half.x(), sy * half.y(), sz * half.z());
+          far2 = std::max(far2, c.x() * c.x() + c.y() * c.y());
+        }
+      disc = std::sqrt(far2);
+    }
+    p.disc = disc * (1.0 + 1e-9) + kSlack;
+    p.owner = b.owner;
+    bounds_.push_back(p);
   }
 }
 
 void CastScene::buildGrid()
 {
   double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
-  for (std::size_t i = 0; i < prepared_.size(); ++i)
+  for (std::size_t i = 0; i < bounds_.size(); ++i)
   {
-    const Prepared& p = prepared_[i];
-    x0 = i ? std::min(x0, p.centre.x() - p.radius) : p.centre.x() - p.radius;
-    x1 = i ? std::max(x1, p.centre.x() + p.radius) : p.centre.x() + p.radius;
-    y0 = i ? std::min(y0, p.centre.y() - p.radius) : p.centre.y() - p.radius;
-    y1 = i ? std::max(y1, p.centre.y() + p.radius) : p.centre.y() + p.radius;
+    const Bound& p = bounds_[i];
+    x0 = i ? std::min(x0, p.centre.x() - p.disc) : p.centre.x() - p.disc;
+    x1 = i ? std::max(x1, p.centre.x() + p.disc) : p.centre.x() + p.disc;
+    y0 = i ? std::min(y0, p.centre.y() - p.disc) : p.centre.y() - p.disc;
+    y1 = i ? std::max(y1, p.centre.y() + p.disc) : p.centre.y() + p.disc;
   }
   if (bodies_.size() < kGridFrom || !std::isfinite(x0 + x1 + y0 + y1))
     return;
@@ -201,17 +222,17 @@ void CastScene::buildGrid()
   nx_ = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell_)));
   // Each body in every cell its disc's bounding square touches: count, then fill (CSR).
-  auto cellRange = [&](const Prepared& p, int& ix0, int& ix1, int& iy0, int& iy1) {
+  auto cellRange = [&](const Bound& p, int& ix0, int& ix1, int& iy0, int& iy1) {
     auto clampX = [&](double v) { return std::max(0, std::min(nx_ - 1, static_cast<int>(std::floor(v)))); };
     auto clampY = [&](double v) { return std::max(0, std::min(ny_ - 1, static_cast<int>(std::floor(v)))); };
-    ix0 = clampX((p.centre.x() - p.radius - gx_) / cell_);
-    ix1 = clampX((p.centre.x() + p.radius - gx_) / cell_);
-    iy0 = clampY((p.centre.y() - p.radius - gy_) / cell_);
-    iy1 = clampY((p.centre.y() + p.radius - gy_) / cell_);
+    ix0 = clampX((p.centre.x() - p.disc - gx_) / cell_);
+    ix1 = clampX((p.centre.x() + p.disc - gx_) / cell_);
+    iy0 = clampY((p.centre.y() - p.disc - gy_) / cell_);
+    iy1 = clampY((p.centre.y() + p.disc - gy_) / cell_);
   };
   cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
   int ix0, ix1, iy0, iy1;
-  for (const Prepared& p : prepared_)
+  for (const Bound& p : bounds_)
   {
     cellRange(p, ix0, ix1, iy0, iy1);
     for (int iy = iy0; iy <= iy1; ++iy)
@@ -222,9 +243,9 @@ void CastScene::buildGrid()
     cell_start_[c] += cell_start_[c - 1];
   cell_items_.resize(cell_start_.back());
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < prepared_.size(); ++i)
+  for (std::size_t i = 0; i < bounds_.size(); ++i)
   {
-    cellRange(prepared_[i], ix0, ix1, iy0, iy1);
+    cellRange(bounds_[i], ix0, ix1, iy0, iy1);
     for (int iy = iy0; iy <= iy1; ++iy)
       for (int ix = ix0; ix <= ix1; ++ix)
         cell_items_[fill[ix + nx_ * iy]++] = static_cast<std::uint32_t>(i);
@@ -232,22 +253,9 @@ void CastScene::buildGrid()
 }
 
 void CastScene::castBody(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir,
-                         double max_range, int skip_owner, SurfaceHit& best, std::size_t& best_index) const
+                         double max_range, SurfaceHit& best, std::size_t& best_index) const
 {
-  const PlacedBox& b = bodies_[i];
-  if (b.owner == skip_owner && skip_owner >= 0)
-    return;
-  // The box lies inside its bounding sphere: a ray that misses the sphere, or meets it only beyond the
-  // nearest hit so far, cannot hit it first.
-  const Prepared& p = prepared_[i];
-  const Eigen::Vector3d v = p.centre - origin;
-  const double along = v.dot(unit_dir);
-  const double off2 = v.squaredNorm() - along * along;
-  if (off2 > p.radius * p.radius || along - p.radius > std::min(max_range, best.range) + kSlack)
-    return;
-  if (along + p.radius < 0.0 && v.squaredNorm() > p.radius * p.radius)
-    return;  // behind the origin
-  const SurfaceHit h = castBoxFrom(b, p.body_from_world, origin, unit_dir, max_range);
+  const SurfaceHit h = castBoxFrom(bodies_[i], inverse_[i], origin, unit_dir, max_range);
   if (h.hit && (h.range < best.range || (h.range == best.range && i < best_index)))
   {
     best = h;
@@ -261,16 +269,38 @@ SurfaceHit CastScene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d&
   // The nearest body first (ties: the earlier body), ...
   SurfaceHit body;
   std::size_t body_index = kNone;
+  // Body i's bounds first (inline: most candidates end here), then its shape.
+  const double dxy2 = unit_dir.x() * unit_dir.x() + unit_dir.y() * unit_dir.y();
+  const auto consider = [&](std::size_t i) {
+    const Bound& p = bounds_[i];
+    if (p.owner == skip_owner && skip_owner >= 0)
+      return;
+    // In x-y the ray's line passes farther than the disc from its centre (a horizontal beam beside a
+    // person, within the sphere's 0.9 m): without a square root, |v x d|^2 > disc^2 |d_xy|^2.
+    const Eigen::Vector3d v = p.centre - origin;
+    const double cross = v.x() * unit_dir.y() - v.y() * unit_dir.x();
+    if (cross * cross > p.disc * p.disc * dxy2)
+      return;
+    // The body lies inside its bounding sphere: a ray that misses the sphere, or meets it only beyond the
+    // nearest hit so far, cannot hit it first.
+    const double along = v.dot(unit_dir);
+    const double off2 = v.squaredNorm() - along * along;
+    if (off2 > p.radius * p.radius || along - p.radius > std::min(max_range, body.range) + kSlack)
+      return;
+    if (along + p.radius < 0.0 && v.squaredNorm() > p.radius * p.radius)
+      return;  // behind the origin
+    castBody(i, origin, unit_dir, max_range, body, body_index);
+  };
   const std::uint32_t *first = nullptr, *last = nullptr;
   if (view_.candidates(origin, unit_dir, &first, &last))
   {
     for (const std::uint32_t* k = first; k != last; ++k)
-      castBody(*k, origin, unit_dir, max_range, skip_owner, body, body_index);
+      consider(*k);
   }
   else if (nx_ == 0)
   {
     for (std::size_t i = 0; i < bodies_.size(); ++i)
-      castBody(i, origin, unit_dir, max_range, skip_owner, body, body_index);
+      consider(i);
   }
   else if (max_range >= 0.0 && origin.allFinite() && unit_dir.allFinite())
   {
@@ -310,7 +340,7 @@ SurfaceHit CastScene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d&
       {
         const std::size_t cell = static_cast<std::size_t>(c[0]) + static_cast<std::size_t>(nx_) * c[1];
         for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
-          castBody(cell_items_[k], origin, unit_dir, max_range, skip_owner, body, body_index);
+          consider(cell_items_[k]);
         const int a = next[0] < next[1] ? 0 : 1;
         entry = next[a];
         // A body hit lies in a cell the ray enters at or before the hit: once the next cell starts

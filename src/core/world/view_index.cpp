@@ -7,98 +7,78 @@ namespace romeo
 {
 namespace
 {
-constexpr std::size_t kBins = 512;
 // rad added to each side of a body's interval: far above the rounding of the angles, far below a bin.
 constexpr double kMargin = 1e-7;
-
-// A monotonic stand-in for the direction's angle, in [0, 4) counter-clockwise from +x (a quarter per
-// quadrant): one division where atan2 would cost a few times more per ray. (x, y) must not be (0, 0).
-double pseudoAngle(double x, double y)
-{
-  if (y >= 0.0)
-    return x >= 0.0 ? y / (x + y) : 1.0 + (-x) / (y - x);
-  return x < 0.0 ? 2.0 + (-y) / (-x - y) : 3.0 + x / (x - y);
-}
+const double kCosMargin = std::cos(kMargin), kSinMargin = std::sin(kMargin);
+// A body's interval at most 2 (pi - 0.05) wide: its ends then lie more than two bins apart.
+const double kCosWide = std::cos(0.05);
 }  // namespace
-
-std::size_t ViewIndex::bin(double x, double y) const
-{
-  const double p = pseudoAngle(x, y);
-  return std::min(kBins - 1, static_cast<std::size_t>(p * (kBins / 4.0)));
-}
 
 ViewIndex::ViewIndex(const Eigen::Vector2d& viewpoint, double slack, const std::vector<Eigen::Vector2d>& centres,
                      const std::vector<double>& radii)
-  : built_(true), viewpoint_(viewpoint), slack_(std::max(0.0, slack))
+  : built_(true), viewpoint_(viewpoint), slack_(std::max(0.0, slack)), slack2_(slack_ * slack_)
 {
   // Each body's bins [first, last], wrapping past the last bin; every bin when the viewpoint's slack
   // reaches into its disc. A ray from o (|o - viewpoint| <= slack) along azimuth phi meets the disc
   // (centre c, radius r, D = |c - viewpoint| > slack + r) only if phi is within asin(r / |c - o|) of the
-  // direction o -> c, which is within asin(slack / D) of the direction viewpoint -> c.
-  std::vector<std::size_t> first(centres.size()), last(centres.size());
-  std::vector<bool> all(centres.size(), false);
+  // direction o -> c, which is within asin(slack / D) of the direction viewpoint -> c: within
+  // half = asin(r / (D - slack)) + asin(slack / D) of it. The interval's ends are that direction turned by
+  // -+half, with half's sine and cosine from the two arcsines' (no trigonometric call).
+  struct Span
+  {
+    std::uint32_t first, last;  ///< bins; first > last: wraps; first == kBins: every bin
+  };
+  std::vector<Span> spans(centres.size());
   for (std::size_t i = 0; i < centres.size(); ++i)
   {
+    spans[i].first = kBins;
     const Eigen::Vector2d v = centres[i] - viewpoint_;
     const double d = v.norm();
     if (!(d - slack_ > radii[i] + kMargin) || !std::isfinite(d))
-    {
-      all[i] = true;
       continue;
-    }
-    const double half = std::asin(std::min(1.0, radii[i] / (d - slack_))) + std::asin(std::min(1.0, slack_ / d)) + kMargin;
-    if (half >= M_PI - kMargin)
-    {
-      all[i] = true;
+    const double s1 = std::min(1.0, radii[i] / (d - slack_)), c1 = std::sqrt(std::max(0.0, 1.0 - s1 * s1));
+    const double s2 = std::min(1.0, slack_ / d), c2 = std::sqrt(std::max(0.0, 1.0 - s2 * s2));
+    const double sh = s1 * c2 + c1 * s2, ch = c1 * c2 - s1 * s2;
+    // Widened by kMargin (a turn by it), then the ends (unnormalised: bin() reads only the direction).
+    const double sw = sh * kCosMargin + ch * kSinMargin, cw = ch * kCosMargin - sh * kSinMargin;
+    // Near pi the ends meet and a bin may hold both (a pseudo-angle bin spans up to 2 pi / 256 rad).
+    if (!(cw > -kCosWide))
       continue;
-    }
-    const double a = std::atan2(v.y(), v.x());
-    first[i] = bin(std::cos(a - half), std::sin(a - half));
-    last[i] = bin(std::cos(a + half), std::sin(a + half));
-    // The interval wraps when its end lies before its start in the pseudo-angle (or in the same bin, the
-    // long way round: not possible below pi, which half is).
+    const double ux = v.x() / d, uy = v.y() / d;
+    spans[i].first = static_cast<std::uint32_t>(bin(ux * cw + uy * sw, uy * cw - ux * sw));
+    spans[i].last = static_cast<std::uint32_t>(bin(ux * cw - uy * sw, uy * cw + ux * sw));
   }
-  auto each = [&](std::size_t i, auto&& f) {
-    if (all[i])
+  auto each = [&](const Span& span, auto&& f) {
+    if (span.first == kBins)
     {
       for (std::size_t k = 0; k < kBins; ++k)
         f(k);
     }
-    else if (first[i] <= last[i])
+    else if (span.first <= span.last)
     {
-      for (std::size_t k = first[i]; k <= last[i]; ++k)
+      for (std::size_t k = span.first; k <= span.last; ++k)
         f(k);
     }
     else
     {
-      for (std::size_t k = first[i]; k < kBins; ++k)
+      for (std::size_t k = span.first; k < kBins; ++k)
         f(k);
-      for (std::size_t k = 0; k <= last[i]; ++k)
+      for (std::size_t k = 0; k <= span.last; ++k)
         f(k);
     }
   };
   start_.assign(kBins + 1, 0);
-  for (std::size_t i = 0; i < centres.size(); ++i)
-    each(i, [&](std::size_t k) { ++start_[k + 1]; });
+  for (const Span& span : spans)
+    each(span, [&](std::size_t k) { ++start_[k + 1]; });
   for (std::size_t k = 1; k <= kBins; ++k)
     start_[k] += start_[k - 1];
   items_.resize(start_.back());
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-  for (std::size_t i = 0; i < centres.size(); ++i)
-    each(i, [&](std::size_t k) { items_[fill[k]++] = static_cast<std::uint32_t>(i); });
-}
-
-bool ViewIndex::candidates(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir, const std::uint32_t** begin,
-                           const std::uint32_t** end) const
-{
-  if (!built_ || !(dir.x() * dir.x() + dir.y() * dir.y() > 1e-24) || !dir.allFinite())
-    return false;
-  if (!((origin.head<2>() - viewpoint_).norm() <= slack_))
-    return false;
-  const std::size_t k = bin(dir.x(), dir.y());
-  *begin = items_.data() + start_[k];
-  *end = items_.data() + start_[k + 1];
-  return true;
+  // Filling moves each bin's start to the next bin's; shifted back afterwards.
+  for (std::size_t i = 0; i < spans.size(); ++i)
+    each(spans[i], [&](std::size_t k) { items_[start_[k]++] = static_cast<std::uint32_t>(i); });
+  for (std::size_t k = kBins; k > 0; --k)
+    start_[k] = start_[k - 1];
+  start_[0] = 0;
 }
 
 }  // namespace romeo

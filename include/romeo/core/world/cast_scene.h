@@ -73,22 +73,27 @@ public:
   const std::vector<PlacedBox>& bodies() const { return bodies_; }
 
 private:
-  /// What a ray needs of body i without recomputing it: the inverse pose and a bounding sphere.
-  struct Prepared
+  /// What a ray needs of body i to pass it by: a bounding sphere and a bounding disc in x-y (the sphere's
+  /// centre; for an upright body much narrower than the sphere: a person's cylinder is 0.25 m wide, its
+  /// sphere 0.9 m) and the owner, kept together apart from the poses.
+  struct Bound
   {
-    Eigen::Isometry3d body_from_world;
     Eigen::Vector3d centre;  ///< world frame
-    double radius;           ///< m, bounds the box
+    double radius;           ///< m, bounds the body
+    double disc;             ///< m, bounds the body's x-y projection about centre
+    int owner;
   };
-  void prepare();    ///< prepared_ from bodies_
-  void buildGrid();  ///< the grid over prepared_ (from kGridFrom bodies on)
-  /// Tests body i against the ray; keeps the nearest (then earliest) hit in best / best_index.
+  void prepare();    ///< bounds_ and inverse_ from bodies_
+  void buildGrid();  ///< the grid over bounds_ (from kGridFrom bodies on)
+  /// Tests body i (its bounds passed) against the ray; keeps the nearest (then earliest) hit in best /
+  /// best_index.
   void castBody(std::size_t i, const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir, double max_range,
-                int skip_owner, SurfaceHit& best, std::size_t& best_index) const;
+                SurfaceHit& best, std::size_t& best_index) const;
 
   const RayCaster* world_;
   std::vector<PlacedBox> bodies_;
-  std::vector<Prepared> prepared_;
+  std::vector<Bound> bounds_;
+  std::vector<Eigen::Isometry3d> inverse_;  ///< body_from_world of each body
   // Grid over the bodies' discs (used from kGridFrom bodies on): cell (ix, iy) holds
   // cell_items_[cell_start_[ix + nx_ * iy] .. cell_start_[ix + nx_ * iy + 1]).
   double cell_ = 0.0, gx_ = 0.0, gy_ = 0.0;
