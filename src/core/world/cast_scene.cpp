@@ -185,7 +185,7 @@ void CastScene::prepare()
     const Eigen::Matrix3d& r = b.world_from_body.linear();
     double disc = 0.0;
     if (b.cylinder)
-      disc = half.x() + std::hypot(r(0, 2), r(1, 2)) * half.z();
+      disc = half.x() + std::sqrt(r(0, 2) * r(0, 2) + r(1, 2) * r(1, 2)) * half.z();
     else
     {
       double far2 = 0.0;
