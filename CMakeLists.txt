@@ -97,6 +97,7 @@ add_library(romeo_core
   src/core/fleet/consumer_tally.cpp
   src/core/fleet/fleet_config.cpp
   src/core/fleet/fleet_registry.cpp
+  src/core/fleet/registry_snapshot.cpp
   src/core/fleet/remote_bodies.cpp
   src/core/fleet/scene_at.cpp
   # time: lockstep barrier, step grid, sample and device clocks

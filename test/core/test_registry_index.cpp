@@ -173,7 +173,9 @@ TEST(RegistryIndex, EveryQueryAnswersAsAskingEveryBody)
       const double qt = std::round((t - back) * 10.0) / 10.0 + (q % 3 == 0 ? 0.005 : 0.0);
       const int i = static_cast<int>(rng() % n);
       const Eigen::Vector3d near = states[i].world_from_base.translation() + Eigen::Vector3d(u(rng), u(rng), 0.0);
-      const double radius = q % 4 == 0 ? 9.0 : (q == 7 ? 1e4 : 30.0);
+      // 120 m: about as many cells as bodies, the most a query looks up one by one (more: every body),
+      // so that cells sharing a bucket of the snapshot's hash are among them.
+      const double radius = q % 4 == 0 ? 9.0 : (q == 7 ? 1e4 : (q == 5 ? 120.0 : 30.0));
       const std::vector<PlacedBox> got = reg.bodiesAt(qt, owners[i], near, radius);
       expectSame(got, ref.bodiesAt(qt, owners[i], near, radius), "step " + std::to_string(step));
       nonempty += !got.empty();
@@ -187,6 +189,40 @@ TEST(RegistryIndex, EveryQueryAnswersAsAskingEveryBody)
   EXPECT_GT(nonempty, answers / 4);  // the queries found bodies (not a fleet spread too thin)
   BodyState none;
   EXPECT_FALSE(reg.stateAt(123456, 1.0, none));
+}
+
+TEST(RegistryIndex, SmallFleetsAnswerAsAskingEveryBody)
+{
+  // A few bodies close together and queries whose cells are about as many as the bodies: the snapshot's
+  // buckets are few then, so cells of one query share them; still each body within reach once.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::size_t nonempty = 0;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    FleetRegistry reg;
+    Reference ref;
+    const int n = 1 + trial % 8;
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d mn(-0.4, -0.7, 0.0), mx(2.2, 0.7, 2.0);
+      const int h[2] = { reg.add(i, mn, mx), ref.add(i, mn, mx) };
+      BodyState s;
+      s.world_from_base = Eigen::Translation3d(30.0 * u(rng), 30.0 * u(rng), 0.0) *
+                          Eigen::AngleAxisd(M_PI * u(rng), Eigen::Vector3d::UnitZ());
+      reg.post(h[0], s);
+      ref.post(h[1], s);
+    }
+    for (int q = 0; q < 20; ++q)
+    {
+      const Eigen::Vector3d near(30.0 * u(rng), 30.0 * u(rng), 0.0);
+      const double radius = 12.0 * (1.0 + u(rng));
+      const std::vector<PlacedBox> got = reg.bodiesAt(1.0, -1, near, radius);
+      expectSame(got, ref.bodiesAt(1.0, -1, near, radius), "trial " + std::to_string(trial));
+      nonempty += !got.empty();
+    }
+  }
+  EXPECT_GT(nonempty, 1000u);
 }
 
 TEST(RegistryIndex, LosingTheOldestStateIsSeenWhenALaterTimeWasAskedToo)
@@ -249,6 +285,92 @@ TEST(RegistryIndex, ConcurrentPostsAndQueriesStayConsistent)
   stop = true;
   p0.join();
   p1.join();
+  EXPECT_EQ(bad.load(), 0);
+}
+
+TEST(RegistryIndex, AHeldViewKeepsItsBodiesWhileLaterSnapshotsReuseMemory)
+{
+  // Snapshots dropped from the cache lend their memory to later ones; one still held by a view (the
+  // collision check reads its bodies in place) must not be among them, however many times are asked
+  // meanwhile (more than the cache keeps).
+  FleetRegistry reg;
+  const int n = 20;
+  std::vector<int> h;
+  for (int i = 0; i < n; ++i)
+    h.push_back(reg.add(i, Eigen::Vector3d(-0.5, -0.5, 0), Eigen::Vector3d(0.5, 0.5, 1)));
+  auto post = [&](double t) {
+    for (int i = 0; i < n; ++i)
+    {
+      BodyState s;
+      s.t = t;
+      s.world_from_base = Eigen::Isometry3d(Eigen::Translation3d(3.0 * i + 100.0 * t, 0.0, 0.0));
+      reg.post(h[i], s);
+    }
+  };
+  post(0.0);
+  TrackView held;
+  reg.tracksNear(0.01, -1, Eigen::Vector3d::Zero(), 1e3, held);
+  ASSERT_EQ(held.size(), static_cast<std::size_t>(n));
+  TrackView other;
+  for (int k = 1; k < 200; ++k)
+  {
+    post(0.01 * k);
+    reg.tracksNear(0.01 * k + 0.01, -1, Eigen::Vector3d::Zero(), 1e3, other);
+    other.clear();  // dropped: its memory may serve again
+    ASSERT_EQ(reg.bodiesAt(0.01 * k + 0.005, -1, Eigen::Vector3d(1e4, 0, 0), 1.0).size(), 0u);
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    ASSERT_EQ(held[i].owner, i);
+    EXPECT_EQ(held[i].state.t, 0.0) << i;
+    EXPECT_EQ(held[i].state.world_from_base.translation().x(), 3.0 * i) << i;
+  }
+  // And the answers at later times are those of their own time.
+  reg.tracksNear(2.0, -1, Eigen::Vector3d::Zero(), 1e4, other);
+  ASSERT_EQ(other.size(), static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    EXPECT_DOUBLE_EQ(other[i].state.world_from_base.translation().x(), 3.0 * i + 100.0 * 1.99) << i;
+}
+
+TEST(RegistryIndex, ThreadsAskingTheSameNewTimeGetTheSameAnswer)
+{
+  // Four threads ask about each new time at once (one builds, the others wait for it or find it): every
+  // answer is the fleet at that time.
+  FleetRegistry reg;
+  const int n = 50;
+  std::vector<int> h;
+  for (int i = 0; i < n; ++i)
+    h.push_back(reg.add(i, Eigen::Vector3d(-0.5, -0.5, 0), Eigen::Vector3d(0.5, 0.5, 1)));
+  for (int k = 0; k < 130; ++k)
+    for (int i = 0; i < n; ++i)
+    {
+      BodyState s;
+      s.t = 0.01 * k;
+      s.world_from_base = Eigen::Isometry3d(Eigen::Translation3d(2.0 * i, 0.01 * k, 0.0));
+      reg.post(h[i], s);
+    }
+  std::atomic<int> bad{ 0 };
+  auto asker = [&](int self) {
+    TrackView view;
+    for (int k = 3; k < 129; ++k)
+    {
+      reg.tracksNear(0.01 * k + 0.001, self, Eigen::Vector3d(2.0 * self, 0, 0), 5.0, view);
+      // Within 5 m of vehicle `self` (2 m apart, boxes of 0.87 m reach): the two on either side, twice.
+      std::size_t want = 0;
+      for (int i = 0; i < n; ++i)
+        want += i != self && std::abs(2.0 * (i - self)) <= 5.0 + std::sqrt(0.75) ? 1 : 0;
+      if (view.size() != want)
+        ++bad;
+      for (std::size_t j = 0; j < view.size(); ++j)
+        if (view[j].state.t != 0.01 * k || view[j].state.world_from_base.translation().y() != 0.01 * k)
+          ++bad;
+    }
+  };
+  std::thread a0(asker, 10), a1(asker, 20), a2(asker, 30), a3(asker, 40);
+  a0.join();
+  a1.join();
+  a2.join();
+  a3.join();
   EXPECT_EQ(bad.load(), 0);
 }
 

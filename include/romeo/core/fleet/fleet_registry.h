@@ -12,6 +12,7 @@
 #define ROMEO_CORE_FLEET_FLEET_REGISTRY_H
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -139,33 +140,49 @@ private:
   /// The latest states of one body, oldest first, in a ring.
   struct Body
   {
+    static constexpr std::size_t kHistory = 128;  ///< states kept: more than the clock's consumer lag
+    static_assert((kHistory & (kHistory - 1)) == 0, "a power of two: the ring's index is a mask");
     int owner;
     Eigen::Vector3d min, max;
     double padding = 0.0;
     mutable std::mutex mutex;
-    std::vector<BodyState> ring;  ///< capacity kHistory
+    std::vector<BodyState> ring;  ///< size kHistory
     std::size_t head = 0;         ///< index of the oldest
     std::size_t count = 0;
-    const BodyState& at(std::size_t i) const { return ring[(head + i) % ring.size()]; }
+    const BodyState& at(std::size_t i) const { return ring[(head + i) & (kHistory - 1)]; }
     /// Index of the latest state with t < limit (strict) or <= limit; the oldest if none is.
     std::size_t latestBefore(double limit, bool strict) const;
   };
-  /// Every body placed at one time, binned on a grid of cells.
+  /// What a query reads of a body to decide whether it is near: one record, so a cell's bodies are
+  /// read from consecutive memory.
+  struct Reach
+  {
+    Eigen::Vector3d centre;  ///< of the box, world frame
+    double reach;            ///< half diagonal of the box
+    int owner;
+    std::uint32_t index;     ///< into boxes and tracks
+  };
+  /// Every body placed at one time, binned on a grid of cells. Its memory is reused by later snapshots
+  /// (SnapshotPool): a snapshot of 100 bodies is some 40 KiB, and allocating that afresh every step made
+  /// glibc consolidate its free lists, a quarter of the collision check's questions (performance.md).
   struct Snapshot
   {
     double t;
-    std::vector<PlacedBox> boxes;        ///< in robot-id order
-    std::vector<BodyTrack> tracks;       ///< the same bodies, with the states they were placed from
-    std::vector<Eigen::Vector3d> centres;  ///< of the boxes, world frame
-    std::vector<double> reach;             ///< half diagonal of each box
-    std::vector<int> owners;               ///< of each box (compact: a query reads only these three)
+    std::vector<PlacedBox> boxes;   ///< in robot-id order
+    std::vector<BodyTrack> tracks;  ///< the same bodies, with the states they were placed from
+    std::vector<Reach> bodies;      ///< the same bodies, in the same order
     double max_reach = 0.0;
-    /// (cell key, index into boxes) of every binned body, sorted: a cell's bodies are one run, in order.
-    std::vector<std::pair<std::int64_t, std::uint32_t>> cells;
-    std::size_t occupied = 0;  ///< distinct cells in `cells`
+    /// The binned bodies grouped by bucket, a hash of their cell (2^(64 - shift) buckets): bucket b's
+    /// bodies are binned[start[b] .. start[b + 1]), in order. Bodies of other cells may share a bucket
+    /// (a query checks every body's distance anyway).
+    std::vector<Reach> binned;
+    std::vector<std::uint32_t> start;
+    std::vector<std::uint32_t> bucket_of;  ///< scratch of build(): each body's bucket
+    unsigned shift = 64;                   ///< a cell key's bucket: bucketOf(key, shift), fleet_registry.cpp
   };
+  /// Fills snap (cleared first, its memory kept) with every body placed at t.
+  void build(double t, Snapshot& snap) const;
   std::shared_ptr<const Snapshot> snapshotAt(double t) const;
-  std::shared_ptr<Snapshot> build(double t) const;
   /// Indices into snap's bodies near `near` (as bodiesAt), in order, into out (cleared first).
   void near(const Snapshot& snap, int skip_owner, const Eigen::Vector3d& near, double radius,
             std::vector<std::uint32_t>& out) const;
@@ -200,9 +217,23 @@ private:
   std::map<int, Scripted> scripted_;                            ///< by handle
   int next_ = 0;
 
-  mutable std::mutex snapshots_mutex_;
+  /// Shared for finding a snapshot (every question; the vehicles' steps ask from every worker thread at
+  /// once), exclusive for changing the cache.
+  mutable std::shared_mutex snapshots_mutex_;
   mutable std::deque<std::shared_ptr<const Snapshot>> snapshots_;  ///< the latest few times asked
-  mutable std::vector<double> building_;                            ///< times of snapshots being built
+  /// Times of snapshots being built: a question at one of them waits for that build (built_) instead of
+  /// building the same snapshot again in a second thread.
+  mutable std::vector<double> building_;
+  mutable std::condition_variable_any built_;
+  /// Snapshots nobody holds any more, for the next one to fill: the last holder's release puts one back
+  /// (whichever thread that is, after its last read), so a snapshot is never filled while read.
+  struct SnapshotPool
+  {
+    std::mutex mutex;
+    std::vector<std::unique_ptr<Snapshot>> spare;
+  };
+  /// Shared with every snapshot handed out: a view may outlive the registry.
+  std::shared_ptr<SnapshotPool> pool_ = std::make_shared<SnapshotPool>();
   mutable std::uint64_t generation_ = 0;        ///< bumped when snapshots may be stale
   // Span of the snapshots' times, read without the lock so that a post can tell cheaply that it cannot
   // change any of them (the usual case: vehicles post the present, sensors ask about the past).
