@@ -20,6 +20,22 @@ def wait_for(predicate, timeout, step=0.02):
         time.sleep(step)
 
 
+def runs_of(messages):
+    """A topic's recorded messages (Recorder.messages[topic]) split into runs: a run starts where the stamp goes
+    back (a reset)."""
+    runs = [[]]
+    for m in messages:
+        if runs[-1] and m[1] < runs[-1][-1][1]:
+            runs.append([])
+        runs[-1].append(m)
+    return runs
+
+
+def unnumbered(run, until):
+    """The bytes of a run's messages stamped up to until (s), with header.seq zeroed."""
+    return [b"\0\0\0\0" + m[2][4:] for m in run if m[1] <= round(until * 1e9)]
+
+
 class Launch:
     """roslaunch ARGS in a session of its own against this test's master; stopped (the whole session) on exit."""
 

@@ -18,7 +18,7 @@ from nav_msgs.msg import Odometry
 from romeo.srv import ResetSimulation, SetPose, StepSimulation
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lockstep_test_helpers import Launch, Recorder, start_clock, wait_for  # noqa: E402
+from lockstep_test_helpers import Launch, Recorder, runs_of, start_clock, unnumbered, wait_for  # noqa: E402
 
 T = 3.0      # s: the runs are compared up to here (time starts at 1 s)
 AFTER = 4.07  # s: each run goes on to here, so that every message up to T is in (each topic is in order); off
@@ -27,21 +27,6 @@ NS = "/romeo1/"
 TOPICS = [NS + t for t in ("ground_truth", "odom", "dcx", "joint_states", "scan", "gps/fix", "gps/vel", "gyro",
                            "sonar/0", "sonar/4", "clearance", "cmd")] + ["/actors/states"]
 NOISY = [NS + "scan", NS + "gps/fix", NS + "gyro"]
-
-
-def runs_of(messages):
-    """A topic's messages split into runs: a run starts where the stamp goes back."""
-    runs = [[]]
-    for m in messages:
-        if runs[-1] and m[1] < runs[-1][-1][1]:
-            runs.append([])
-        runs[-1].append(m)
-    return runs
-
-
-def unnumbered(run, until):
-    """The bytes of a run's messages stamped up to until (s), with header.seq zeroed."""
-    return [b"\0\0\0\0" + m[2][4:] for m in run if m[1] <= round(until * 1e9)]
 
 
 class ResetReplay(unittest.TestCase):

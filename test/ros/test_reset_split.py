@@ -14,7 +14,7 @@ import rostest
 from romeo.srv import ResetSimulation, StepSimulation
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lockstep_test_helpers import Recorder, wait_for  # noqa: E402
+from lockstep_test_helpers import Recorder, runs_of, unnumbered, wait_for  # noqa: E402
 
 T = 4.0      # s: the runs are compared up to here (time starts at 1 s; the contact is at about 3.2 s)
 AFTER = 4.5  # s: each run goes on to here, so that every message up to T is in
@@ -23,21 +23,6 @@ TOPICS = ["/romeo21/ground_truth", "/romeo21/odom", "/romeo21/scan", "/romeo21/g
           "/romeo22/ground_truth", "/romeo22/odom", "/romeo22/scan", "/romeo22/gps/fix", "/romeo22/collision",
           "/romeo24/sonar/0"]
 NOISY = ["/romeo21/scan", "/romeo22/gps/fix"]
-
-
-def runs_of(messages):
-    """A topic's messages split into runs: a run starts where the stamp goes back."""
-    runs = [[]]
-    for m in messages:
-        if runs[-1] and m[1] < runs[-1][-1][1]:
-            runs.append([])
-        runs[-1].append(m)
-    return runs
-
-
-def unnumbered(run, until):
-    """The bytes of a run's messages stamped up to until (s), with header.seq zeroed."""
-    return [b"\0\0\0\0" + m[2][4:] for m in run if m[1] <= round(until * 1e9)]
 
 
 class ResetSplit(unittest.TestCase):

@@ -4,15 +4,15 @@ its seeds one after another through reset, as one runner does; it hands each see
 line (outcome.py). A seed's outcome does not depend on the job that ran it nor on the seed before it (a reset
 replays a fresh launch with the seed), so the table, JUnit and report are the ones a single runner makes.
 One closed loop leaves a core idle part of the time (the round trips between simulator and guidance); two
-use it. No ROS here: the workers are processes."""
+use it. No rospy here: the workers are processes."""
 import os
-import signal
 import socket
 import subprocess
 import sys
 import time
 
 from romeo.scenario import outcome
+from romeo.scenario.processes import stop_group
 
 STOP_WAIT = 20.0  # s a worker has to stop on SIGINT before SIGKILL
 
@@ -88,13 +88,7 @@ class Jobs:
 
     def stop(self):
         for j in self._jobs:
-            p = j["proc"]
-            if p is not None and p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-                try:
-                    p.wait(STOP_WAIT)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
-                    p.wait()
+            if j["proc"] is not None:
+                stop_group(j["proc"], STOP_WAIT)
             if j["log"]:
                 j["log"].close()

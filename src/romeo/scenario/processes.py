@@ -13,6 +13,19 @@ import yaml
 STOP_WAIT = 15.0  # s of wall time a roslaunch gets to stop its nodes after SIGINT
 
 
+def stop_group(p, wait):
+    """Stops process p and its process group: SIGINT (roslaunch's and the runner's own shutdown), SIGKILL after
+    wait s of wall time."""
+    if p.poll() is not None:
+        return
+    os.killpg(p.pid, signal.SIGINT)
+    try:
+        p.wait(wait)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
+
+
 def sim_command(scenario, seed, real_time_factor, participants):
     """The roslaunch command line of the simulator, and the namespace of its clock's services."""
     # /clock every control period, not every step: every node of the graph hears it (nodelet loaders, the
@@ -85,12 +98,6 @@ class Processes:
 
     def stop(self):
         for name, p, log in reversed(self._started):
-            if p.poll() is None:
-                os.killpg(p.pid, signal.SIGINT)
-                try:
-                    p.wait(STOP_WAIT)
-                except subprocess.TimeoutExpired:
-                    os.killpg(p.pid, signal.SIGKILL)
-                    p.wait()
+            stop_group(p, STOP_WAIT)
             log.close()
         self._started = []
