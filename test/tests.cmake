@@ -124,6 +124,7 @@ target_compile_definitions(romeo_world_tests PRIVATE ROMEO_DEFAULT_WORLD="${PROJ
 # Collisions: closed forms (the facade, a one-voxel wall, grazing, vehicles head-on and side by side) and
 # 1 000 random drives against an independent box-against-leaves test at 0.1 ms sub-steps.
 catkin_add_gtest(romeo_collision_tests
+  test/core/test_body_motion.cpp
   test/core/test_collision.cpp
   test/core/test_collision_brute.cpp)
 target_link_libraries(romeo_collision_tests romeo_core gtest_main)

@@ -80,6 +80,32 @@ double bodySpeedBound(const BodyTrack& track, double reach)
   return track.script ? scriptSpeedBound(*track.script, reach) : trackSpeedBound(track.state, reach);
 }
 
+namespace
+{
+// The footprint's centre at the state's own time (place()'s, with the heading of the rotation normalised
+// instead of atan2, cos and sin), and how far that centre can be from it at t: the base moves at most
+// |speed| |t - state.t| along its arc (the chord is shorter) and the offset turns by |yaw_rate| |t - state.t|.
+Eigen::Vector2d centreAtState(const BodyState& s, const CollisionShape& shape)
+{
+  Eigen::Vector2d ax(s.world_from_base.linear()(0, 0), s.world_from_base.linear()(1, 0));
+  ax.normalize();
+  const Eigen::Vector2d mid = 0.5 * (shape.min + shape.max);
+  return s.world_from_base.translation().head<2>() + mid.x() * ax + mid.y() * Eigen::Vector2d(-ax.y(), ax.x());
+}
+
+double centreTravel(const BodyState& s, const CollisionShape& shape, double t)
+{
+  const double mid = (0.5 * (shape.min + shape.max)).norm();
+  return (std::abs(s.speed) + std::abs(s.yaw_rate) * mid) * std::abs(t - s.t);
+}
+}  // namespace
+
+double centreDistanceAtLeast(const BodyState& a, const CollisionShape& sa, const BodyState& b,
+                             const CollisionShape& sb, double t0)
+{
+  return (centreAtState(a, sa) - centreAtState(b, sb)).norm() - centreTravel(a, sa, t0) - centreTravel(b, sb, t0);
+}
+
 Pose2 bodyPose(const BodyTrack& track, double t)
 {
   return toPose2(track.script ? track.script->at(t).world_from_body : extrapolate(track.state, t));

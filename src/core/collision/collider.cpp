@@ -26,6 +26,12 @@ Eigen::Vector2d pointVelocity(const Pose2& pose, double v, double w, const Eigen
   return v * heading(pose.yaw) + w * Eigen::Vector2d(-r.y(), r.x());
 }
 
+// Half the diagonal of a shape's footprint: place(shape, pose).radius(), the same expression, without a pose.
+double halfDiagonal(const CollisionShape& shape)
+{
+  return (0.5 * (shape.max - shape.min)).norm();
+}
+
 Motion standing(const Pose2& pose)
 {
   Motion m;
@@ -136,7 +142,9 @@ std::vector<ContactEvent> Collider::step(VehicleModel& model, const DriveReferen
   {
     const CollisionShape my_shape = shapeOf(*me);
     const double my_bound = trackSpeedBound(me->state, my_shape.reach());
-    const Rect my_rect = place(my_shape, toPose2(extrapolate(me->state, t0)));
+    const double my_radius = halfDiagonal(my_shape);
+    Rect my_rect;     // placed for the first neighbour not ruled out by its state alone
+    bool my_placed = false;
     Motion my_track;  // built for the first neighbour that needs a sweep
     for (std::size_t i = 0; i < near_.size(); ++i)
     {
@@ -147,9 +155,20 @@ std::vector<ContactEvent> Collider::step(VehicleModel& model, const DriveReferen
       const double other_bound = bodySpeedBound(other, other_shape.reach());
       // Bounding circles and how far both can move in the step (and the release distance): most
       // neighbours end here, the same way for both of the pair, before either motion is built.
-      const Rect other_rect = place(other_shape, bodyPose(other, t0));
-      const double reach_both = my_rect.radius() + other_rect.radius() + kRelease + (my_bound + other_bound) * dt;
+      const double reach_both = my_radius + halfDiagonal(other_shape) + kRelease + (my_bound + other_bound) * dt;
       const bool active = bodies_active_.count(other.owner) > 0;
+      // Most of them already by their states, with a margin far above the rounding: the neighbours
+      // skipped are exactly those the test of the placed centres below would skip.
+      if (!active && !other.script &&
+          centreDistanceAtLeast(me->state, my_shape, other.state, other_shape, t0) >
+              reach_both + 1e-6 + 1e-9 * reach_both)
+        continue;
+      if (!my_placed)
+      {
+        my_rect = place(my_shape, toPose2(extrapolate(me->state, t0)));
+        my_placed = true;
+      }
+      const Rect other_rect = place(other_shape, bodyPose(other, t0));
       if ((my_rect.centre - other_rect.centre).norm() > reach_both && !active)
         continue;
       if (!my_track.pose)

@@ -40,6 +40,12 @@ Eigen::Vector2d bodyPointVelocity(const BodyTrack& track, const Pose2& pose, dou
 /// bodyMotion()'s speed_bound (m/s) and its pose at t (map), without the motion.
 double bodySpeedBound(const BodyTrack& track, double reach);
 Pose2 bodyPose(const BodyTrack& track, double t);
+/// A lower bound (m) on the distance at t0 between the footprint centres (place(shape, pose).centre) of
+/// two registry states extrapolated to t0, from the states alone: their centres at their own times less
+/// how far each can move by t0 (no trigonometry), for ruling out the far neighbours of a step before their
+/// poses are computed.
+double centreDistanceAtLeast(const BodyState& a, const CollisionShape& sa, const BodyState& b,
+                             const CollisionShape& sb, double t0);
 
 }  // namespace romeo
 
