@@ -42,10 +42,14 @@
   <arg name="rviz" default="false"/>             <!-- open rviz on the whole fleet (fleet_rviz builds its config) -->
   <!-- scripted actors (docs/world.md), in every manager of the fleet; none (the default): a world without them -->
   <arg name="actors" default="none"/>
+  <!-- Hz of /actors/states over the actors file's states_rate; empty: the file's (its default: every step) -->
+  <arg name="actors_states_rate" default=""/>
 
   <param if="$(arg params)" name="/use_sim_time" value="$(arg use_sim_time)"/>
   <!-- /actors/actors: checked by fleet_manager before anything starts, then read by its romeo/Actors. -->
   <rosparam if="$(eval params and actors != 'none')" ns="actors" file="$(arg actors)" command="load"/>
+  <param if="$(eval params and actors != 'none' and actors_states_rate != '')" name="actors/states_rate" type="double"
+         value="$(arg actors_states_rate)"/>
 
   <group if="$(arg params)" ns="fleet">
     <rosparam file="$(arg fleet)" command="load"/>

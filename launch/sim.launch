@@ -37,6 +37,8 @@
   <arg name="stall_report" default="3.0"/>      <!-- s of a hold before the clock names who holds it (again) -->
   <!-- scripted actors (docs/world.md): two people and a cart on the campus; none: a world without them -->
   <arg name="actors" default="$(find romeo)/config/actors.yaml"/>
+  <!-- Hz of /actors/states over the actors file's states_rate; empty: the file's (its default: every step) -->
+  <arg name="actors_states_rate" default=""/>
 
   <!-- Before any node starts, so that every node picks it up. -->
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -89,7 +91,9 @@
        wait_for above. Required: a bad actors file (an error naming the actor and the field) ends the launch. -->
   <node if="$(eval actors != 'none')" pkg="nodelet" type="nodelet" name="actors"
         args="load romeo/Actors $(arg ns)/manager" output="screen" required="true">
+    <remap from="/clock" to="/clock_unheard_by_loaders"/>  <!-- as vehicle.launch's loaders -->
     <rosparam file="$(arg actors)" command="load" subst_value="false"/>
+    <param if="$(eval actors_states_rate != '')" name="states_rate" type="double" value="$(arg actors_states_rate)"/>
   </node>
 
   <!-- In the vehicle's namespace, like everything of this launch: a nodelet publishes in its manager's
@@ -97,6 +101,7 @@
        not replace this loader by name. -->
   <node if="$(arg world_markers)" ns="$(arg ns)" pkg="nodelet" type="nodelet" name="world_markers"
         args="load romeo/WorldMarkers manager" output="screen">
+    <remap from="/clock" to="/clock_unheard_by_loaders"/>
     <param name="world" value="$(arg world)"/>
   </node>
 

@@ -32,6 +32,11 @@
     <param name="frame_prefix" value="$(arg ns)"/>
     <param name="diagnostic_period" type="double" value="$(arg diagnostic_period)"/>
 
+    <!-- A loader process only asks the manager to load its nodelet, then waits to unload it: it has no use
+         for simulated time, and hearing /clock cost each one some 2.5 % of a core flat out (and the manager a
+         send per loader per clock message). Its remaps are its nodelet's too: none of these uses /clock. -->
+    <group>
+    <remap from="/clock" to="/clock_unheard_by_loaders"/>
     <node pkg="nodelet" type="nodelet" name="motion" args="load romeo/MotionSimulator $(arg manager)" output="screen">
       <rosparam file="$(find romeo)/config/vehicle.yaml" command="load"/>
       <param name="x" type="double" value="$(arg x)"/>
@@ -100,6 +105,7 @@
 
     <node unless="$(arg robot_state_publisher)" pkg="nodelet" type="nodelet" name="joint_tf"
           args="load romeo/JointTf $(arg manager)" output="screen"/>
+    </group>
     <node if="$(arg robot_state_publisher)" pkg="robot_state_publisher" type="robot_state_publisher"
           name="robot_state_publisher">
       <param name="tf_prefix" value="$(arg ns)"/>

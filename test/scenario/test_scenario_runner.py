@@ -50,6 +50,20 @@ class Launch(unittest.TestCase):
                                 "seed": "7", "world": "/w/campus.bt", "actors": "none",
                                 "participants": "[/guidance]"})
 
+    def test_actors_are_published_at_the_scenarios_actor_states_rate(self):
+        s = schema.parse(FILE.replace(", {robot_id: 4, x: 0, y: 12}", ""), "two.yaml")
+        s.actors = "/w/actors.yaml"
+        self.assertEqual(arguments(sim_command(s, 7, 0.0, [])[0])["actors_states_rate"], "20")
+        s.actor_states_rate = 0.0
+        self.assertEqual(arguments(sim_command(s, 7, 0.0, [])[0])["actors_states_rate"], "0")
+        command, _ = sim_command(schema.parse(FILE, "two.yaml"), 0, 0.0, [])  # a fleet, no actors
+        self.assertNotIn("actors_states_rate", arguments(command))
+        s.vehicles.append(schema.Vehicle(4, 0.0, 12.0, 0.0))
+        args = arguments(sim_command(s, 0, 0.0, [])[0])
+        os.remove(args["fleet"])
+        self.assertEqual(args["actors_states_rate"], "0")
+        self.assertEqual(set(args) - declared("fleet.launch"), set())
+
     def test_several_vehicles_run_fleet_launch_with_a_fleet_file(self):
         s = schema.parse(FILE, "two.yaml")
         command, clock = sim_command(s, 0, 10.0, [])

@@ -74,6 +74,7 @@ class Schema(unittest.TestCase):
             "actors: $(find romeo)/config/actors.yaml\n", "").replace("seeds: 3", "seeds: [3, 7, 11]").replace(
             "expect: pass", "expect: [no_collision, max_speed]"), "p.yaml", resolve)
         self.assertEqual((s.world, s.actors, s.seeds), ("/ws/romeo/maps/campus.bt", "none", [3, 7, 11]))
+        self.assertEqual(s.actor_states_rate, 20.0)
         self.assertEqual(s.expect, ["no_collision", "max_speed"])
 
     def test_the_briefs_example_error(self):
@@ -123,7 +124,11 @@ class Schema(unittest.TestCase):
                                "max_lateral_acceleration", "max_speed", "stay_inside"])),
                  ("expect: pass", "expect: fail", "21: expect: must be pass or a list of the criteria expected to "
                   "fail, got 'fail'"),
-                 ("reach_goal: 45.0", "reach_goal: 61", "15: criteria.reach_goal: 61 s is beyond time_limit 60 s")]
+                 ("reach_goal: 45.0", "reach_goal: 61", "15: criteria.reach_goal: 61 s is beyond time_limit 60 s"),
+                 ("time_limit: 60.0", "time_limit: 60.0\nactor_states_rate: -1",
+                  "12: actor_states_rate: must be a number >= 0, got '-1'"),
+                 ("time_limit: 60.0", "time_limit: 60.0\nactor_states_rate: 2000",
+                  "12: actor_states_rate: must be at most 1000 Hz, got 2000")]
         for old, new, want in cases:
             self.assertEqual(problems(GOOD, old, new), ["pedestrian.yaml:" + want], new)
 

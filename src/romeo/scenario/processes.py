@@ -33,6 +33,8 @@ def sim_command(scenario, seed, real_time_factor, participants):
     common = ["use_sim_time:=true", "real_time_factor:=%g" % real_time_factor, "autostart:=false", "clock_period:=0.05",
               "seed:=%d" % seed, "world:=%s" % scenario.world, "actors:=%s" % scenario.actors,
               "participants:=%s" % yaml.safe_dump(participants, default_flow_style=True).strip()]
+    if scenario.actors != "none":
+        common.append("actors_states_rate:=%g" % scenario.actor_states_rate)
     if len(scenario.vehicles) == 1:
         v = scenario.vehicles[0]
         return (["roslaunch", "romeo", "sim.launch", "robot_id:=%d" % v.robot_id, "x:=%r" % v.x, "y:=%r" % v.y,

@@ -36,16 +36,16 @@ class Simulation:
         self.last_stamp = None  # the newest ground_truth stamp seen, of whichever seed
         ns = "/" + scenario.vehicles[0].ns
         self._ns = ns
-        self._subs = [rospy.Subscriber(ns + "/ground_truth", Odometry, self._gt, queue_size=1000),
+        self._subs = [rospy.Subscriber(ns + "/ground_truth", Odometry, self._gt, queue_size=1000, tcp_nodelay=True),
                       rospy.Subscriber(ns + "/cmd", DriveCommand, lambda m: recorder.command(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000, tcp_nodelay=True),
                       rospy.Subscriber(ns + "/dcx", DcxState, lambda m: recorder.dcx(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000, tcp_nodelay=True),
                       rospy.Subscriber(ns + "/clearance", Clearance, lambda m: recorder.clearance(
-                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000),
-                      rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100)]
+                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000, tcp_nodelay=True),
+                      rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100, tcp_nodelay=True)]
         if scenario.actors != "none":
-            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, self._actors, queue_size=1000))
+            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, self._actors, queue_size=1000, tcp_nodelay=True))
         self._ran = False  # a seed has run
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)

@@ -10,8 +10,11 @@ import yaml
 DEFAULT_WORLD = "$(find romeo)/maps/campus.bt"
 CRITERIA = ("reach_goal", "no_collision", "min_clearance", "max_cross_track_error", "max_lateral_acceleration",
             "max_speed", "stay_inside")
-TOP_KEYS = ("name", "world", "actors", "vehicles", "system_under_test", "path", "goal", "time_limit", "seeds",
-            "criteria", "expect")
+TOP_KEYS = ("name", "world", "actors", "actor_states_rate", "vehicles", "system_under_test", "path", "goal",
+            "time_limit", "seeds", "criteria", "expect")
+# Hz of /actors/states in a scenario run: the runner records the actors' tracks for the report's pictures (the
+# criteria use ground truth, clearance and collisions); every step (0) made the run some 15 % slower.
+DEFAULT_ACTOR_STATES_RATE = 20.0
 FIND = re.compile(r"\$\(find ([A-Za-z0-9_]+)\)")
 
 
@@ -269,7 +272,8 @@ def parse(text, path="<string>", resolver=None, check_files=False):
                                                   "criteria"))
     if m is None:
         raise ScenarioError(c.problems)
-    s = Scenario(source=path, world=c.expand(root, "world", DEFAULT_WORLD), actors="none", path=None, goal=None,
+    s = Scenario(source=path, world=c.expand(root, "world", DEFAULT_WORLD), actors="none",
+                 actor_states_rate=DEFAULT_ACTOR_STATES_RATE, path=None, goal=None,
                  expect=None, vehicles=[], criteria={}, seeds=[], sut_launch=None, sut_args={})
     if "name" in m:
         s.name = c.text(m["name"], "name", pattern=r"[A-Za-z0-9_]+")
@@ -277,6 +281,11 @@ def parse(text, path="<string>", resolver=None, check_files=False):
         s.world = c.text(m["world"], "world", expand=True, is_file=check_files)
     if "actors" in m:
         s.actors = c.text(m["actors"], "actors", expand=True, is_file=check_files and m["actors"].value != "none")
+    if "actor_states_rate" in m:
+        rate = c.number(m["actor_states_rate"], "actor_states_rate", 0)
+        if rate is not None and rate > 1000.0:
+            c.error(m["actor_states_rate"], "actor_states_rate", "must be at most 1000 Hz, got %g" % rate)
+        s.actor_states_rate = rate
     if "vehicles" in m:
         s.vehicles = _vehicles(c, m["vehicles"])
     if "system_under_test" in m:
