@@ -28,8 +28,8 @@ def stop_group(p, wait):
 
 def sim_command(scenario, seed, real_time_factor, participants):
     """The roslaunch command line of the simulator, and the namespace of its clock's services."""
-    # /clock every control period, not every step: every node of the graph hears it (nodelet loaders, the
-    # guidance), and the lockstep does not need it (docs/performance.md).
+    # /clock every control period, not every step: every node of the graph that keeps ROS time hears it (the
+    # guidance, sim_clock's loader), and the lockstep does not need it (docs/performance.md).
     common = ["use_sim_time:=true", "real_time_factor:=%g" % real_time_factor, "autostart:=false", "clock_period:=0.05",
               "seed:=%d" % seed, "world:=%s" % scenario.world, "actors:=%s" % scenario.actors,
               "participants:=%s" % yaml.safe_dump(participants, default_flow_style=True).strip()]
