@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +108,28 @@ TEST(UrdfMount, MissingLinksAndBadXmlAreNamed)
   }
   EXPECT_THROW(romeo::mountFromUrdf("<robot", "base_link", "laser_link"), std::runtime_error);
   EXPECT_THROW(romeo::mountFromUrdf(shippedUrdf(), "gps_link", "laser_link"), std::runtime_error);
+  try
+  {
+    romeo::mountsFromUrdf(shippedUrdf(), "base_link", {"sonar_0_link", "sonar_8_link"});
+    FAIL();
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("sonar_8_link"), std::string::npos) << e.what();
+  }
+}
+
+// The ring's mounts from one parse are each link's own, in the order asked (the sonars' rays depend on it).
+TEST(UrdfMount, SeveralMountsAreEachLinksMountInOrder)
+{
+  const std::string xml = shippedUrdf();
+  const std::vector<std::string> links = {"sonar_3_link", "sonar_0_link", "laser_link", "sonar_7_link"};
+  const std::vector<Eigen::Isometry3d> mounts = romeo::mountsFromUrdf(xml, "base_link", links);
+  ASSERT_EQ(mounts.size(), links.size());
+  for (std::size_t i = 0; i < links.size(); ++i)
+    EXPECT_TRUE(mounts[i].isApprox(romeo::mountFromUrdf(xml, "base_link", links[i]), 0.0)) << links[i];
+  EXPECT_FALSE(mounts[0].isApprox(mounts[1], 1e-6));  // distinct sonars: the comparison above can fail
+  EXPECT_TRUE(romeo::mountsFromUrdf(xml, "base_link", {}).empty());
 }
 
 }  // namespace

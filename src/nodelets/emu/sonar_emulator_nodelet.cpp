@@ -21,9 +21,10 @@ class SonarEmulatorNodelet : public nodelet::Nodelet
     startComponent(getName(), impl_, [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SonarEmulatorConfig config = readSonarEmulatorConfig(pnh);
-      std::vector<Eigen::Isometry3d> mounts;
+      std::vector<std::string> links;
       for (int i = 0; i < config.sonar.count; ++i)
-        mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
+        links.push_back("sonar_" + std::to_string(i) + "_link");
+      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", links);
       return std::make_unique<SonarEmulator>(getNodeHandle(), pnh, managerContext(), config, std::move(mounts),
                                              getName());
     });

@@ -21,9 +21,10 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
     reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SonarSimConfig config = readSonarSimConfig(pnh);
-      std::vector<Eigen::Isometry3d> mounts;
+      std::vector<std::string> links;
       for (int i = 0; i < config.count; ++i)
-        mounts.push_back(readMount(pnh, "base_link", "sonar_" + std::to_string(i) + "_link"));
+        links.push_back("sonar_" + std::to_string(i) + "_link");
+      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", links);
       return std::make_unique<SonarSimulator>(getNodeHandle(), managerContext(), config, RobotFrames::read(pnh),
                                               std::move(mounts), getName(),
                                               readDiagnosticPeriod(pnh));

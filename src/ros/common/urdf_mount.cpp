@@ -68,6 +68,16 @@ Eigen::Isometry3d mountFromUrdf(const std::string& urdf_xml, const std::string& 
   return linkPose(parse(urdf_xml), base, link);
 }
 
+std::vector<Eigen::Isometry3d> mountsFromUrdf(const std::string& urdf_xml, const std::string& base,
+                                              const std::vector<std::string>& links)
+{
+  const urdf::Model model = parse(urdf_xml);
+  std::vector<Eigen::Isometry3d> mounts;
+  for (const std::string& link : links)
+    mounts.push_back(linkPose(model, base, link));
+  return mounts;
+}
+
 BodyBox bodyBoxFromUrdf(const std::string& urdf_xml, const std::string& base)
 {
   const urdf::Model model = parse(urdf_xml);
@@ -107,11 +117,17 @@ BodyBox readBodyBox(const ros::NodeHandle& nh, const std::string& base)
 
 Eigen::Isometry3d readMount(const ros::NodeHandle& nh, const std::string& base, const std::string& link)
 {
+  return readMounts(nh, base, {link}).front();
+}
+
+std::vector<Eigen::Isometry3d> readMounts(const ros::NodeHandle& nh, const std::string& base,
+                                          const std::vector<std::string>& links)
+{
   std::string key, xml;
   if (!nh.searchParam("robot_description", key) || !nh.getParam(key, xml))
     throw std::runtime_error("no robot_description parameter above " + nh.getNamespace() + " (for link '" +
-                             link + "')");
-  return mountFromUrdf(xml, base, link);
+                             (links.empty() ? std::string() : links.front()) + "')");
+  return mountsFromUrdf(xml, base, links);
 }
 
 }  // namespace romeo

@@ -4,6 +4,7 @@
 #define ROMEO_ROS_COMMON_URDF_MOUNT_H
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <ros/node_handle.h>
@@ -16,8 +17,17 @@ namespace romeo
 /// not parse, the link does not exist, or it does not hang below `base`.
 Eigen::Isometry3d mountFromUrdf(const std::string& urdf_xml, const std::string& base, const std::string& link);
 
+/// mountFromUrdf() of each link, in order, parsing the XML once.
+std::vector<Eigen::Isometry3d> mountsFromUrdf(const std::string& urdf_xml, const std::string& base,
+                                              const std::vector<std::string>& links);
+
 /// As mountFromUrdf() on the `robot_description` parameter found by searching upwards from nh.
 Eigen::Isometry3d readMount(const ros::NodeHandle& nh, const std::string& base, const std::string& link);
+
+/// As mountsFromUrdf() on that parameter, fetched once: a sonar ring's mounts cost one parameter lookup
+/// and one parse rather than one per sonar (the components are rebuilt at each reset).
+std::vector<Eigen::Isometry3d> readMounts(const ros::NodeHandle& nh, const std::string& base,
+                                          const std::vector<std::string>& links);
 
 /// An axis-aligned box in base_link (m).
 struct BodyBox

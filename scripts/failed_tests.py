@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Names the failed tests of a results tree (catkin's test_results) in a few lines each, so the end of a
+CI log, often all that is kept of it, says what failed. Usage: failed_tests.py RESULTS_DIR [MAX_LINES]."""
+import glob
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+
+def failures(results):
+    """(file, case, message lines) for each failed or errored test case; a file that does not parse is
+    one failure of its own (catkin_test_results counts it so too)."""
+    for path in sorted(glob.glob(os.path.join(results, '**', '*.xml'), recursive=True)):
+        name = os.path.relpath(path, results)
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError as e:
+            yield name, '(file)', ['does not parse: %s' % e]
+            continue
+        for case in root.iter('testcase'):
+            for kind in ('failure', 'error'):
+                for bad in case.findall(kind):
+                    text = (bad.get('message') or '') + '\n' + (bad.text or '')
+                    lines = [l for l in text.splitlines() if l.strip()]
+                    yield name, '%s.%s' % (case.get('classname'), case.get('name')), lines
+
+
+def main():
+    results = sys.argv[1]
+    per_test = int(sys.argv[2]) if len(sys.argv) > 2 else 12
+    found = list(failures(results))
+    for name, case, lines in found:
+        print('FAILED %s: %s' % (name, case))
+        for line in lines[:per_test]:
+            print('    ' + line[:300])
+        if len(lines) > per_test:
+            print('    ... (%d more lines)' % (len(lines) - per_test))
+    if not found:
+        print('no failed test case in %s' % results)
+
+
+if __name__ == '__main__':
+    main()
