@@ -219,6 +219,7 @@ add_library(romeo_ros
   src/ros/sim/world_params.cpp
   # participation: topic and exact participants of the lockstep (the clock's side)
   src/ros/participation/exact_participants.cpp
+  src/ros/participation/exact_participant_taps.cpp
   src/ros/participation/message_header.cpp
   src/ros/participation/participation.cpp
   src/ros/participation/participation_params.cpp
