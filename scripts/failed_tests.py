@@ -17,12 +17,18 @@ def failures(results):
         except ET.ParseError as e:
             yield name, '(file)', ['does not parse: %s' % e]
             continue
+        named = 0
         for case in root.iter('testcase'):
             for kind in ('failure', 'error'):
                 for bad in case.findall(kind):
+                    named += 1
                     text = (bad.get('message') or '') + '\n' + (bad.text or '')
                     lines = [l for l in text.splitlines() if l.strip()]
                     yield name, '%s.%s' % (case.get('classname'), case.get('name')), lines
+        # catkin_test_results judges by the suites' counts: a count without a case to show is named too.
+        counted = sum(int(s.get('failures') or 0) + int(s.get('errors') or 0) for s in root.iter('testsuite'))
+        if counted > named:
+            yield name, '(suite)', ['%d failures or errors counted, %d shown above' % (counted, named)]
 
 
 def main():
