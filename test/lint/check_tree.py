@@ -11,12 +11,16 @@
   `static` of those types, or an `instance()` of them); the one ManagerContext of a manager is looked up
   (managerContext()) only by the nodelets and the process hosting them (src/fleet_manager.cpp), which
   hand it on by reference.
+- mutants_still_apply: every mutant of test/mutants.txt still finds its text exactly once
+  (`scripts/mutation_check --check`, no build): a refactor that moves a mutant's line is noticed when it
+  lands, not at the next on-demand mutation run, which refuses the whole list.
 
 Usage: check_tree.py [--root DIR] [--junit FILE]; exits 1 if a rule is broken, naming file and line.
 """
 import argparse
 import os
 import re
+import subprocess
 import sys
 import time
 
@@ -146,7 +150,16 @@ def no_process_singletons(root):
     return bad
 
 
-RULES = [core_is_ros_free, layers_point_down, hardware_needs_no_simulator, cites_only_itself, no_process_singletons]
+def mutants_still_apply(root):
+    script = os.path.join(root, 'scripts', 'mutation_check')
+    run = subprocess.run([sys.executable, script, '--check', '--list', os.path.join(root, 'test', 'mutants.txt'),
+                          '--build', os.path.join(root, '.ws', 'build')],
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True, timeout=120)
+    return [] if run.returncode == 0 else [line for line in run.stdout.splitlines() if line.strip()]
+
+
+RULES = [core_is_ros_free, layers_point_down, hardware_needs_no_simulator, cites_only_itself, no_process_singletons,
+         mutants_still_apply]
 
 
 def main():
