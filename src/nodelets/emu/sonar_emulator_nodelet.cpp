@@ -9,6 +9,7 @@
 #include "romeo/nodelets/start_component.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/emu/sonar_emulator.h"
+#include "romeo/ros/common/sonar_publisher.h"
 #include "romeo/ros/common/urdf_mount.h"
 
 namespace romeo
@@ -21,10 +22,7 @@ class SonarEmulatorNodelet : public nodelet::Nodelet
     startComponent(getName(), impl_, [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SonarEmulatorConfig config = readSonarEmulatorConfig(pnh);
-      std::vector<std::string> links;
-      for (int i = 0; i < config.sonar.count; ++i)
-        links.push_back("sonar_" + std::to_string(i) + "_link");
-      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", links);
+      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", sonarLinks(config.sonar.count));
       return std::make_unique<SonarEmulator>(getNodeHandle(), pnh, managerContext(), config, std::move(mounts),
                                              getName());
     });

@@ -9,6 +9,7 @@
 #include "romeo/nodelets/start_resettable.h"
 #include "romeo/ros/common/manager_context.h"
 #include "romeo/ros/sim/sonar_simulator.h"
+#include "romeo/ros/common/sonar_publisher.h"
 #include "romeo/ros/common/urdf_mount.h"
 
 namespace romeo
@@ -21,10 +22,7 @@ class SonarSimulatorNodelet : public nodelet::Nodelet
     reset_ = startResettable(getName(), impl_, managerContext(), [this] {
       const ros::NodeHandle& pnh = getPrivateNodeHandle();
       const SonarSimConfig config = readSonarSimConfig(pnh);
-      std::vector<std::string> links;
-      for (int i = 0; i < config.count; ++i)
-        links.push_back("sonar_" + std::to_string(i) + "_link");
-      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", links);
+      std::vector<Eigen::Isometry3d> mounts = readMounts(pnh, "base_link", sonarLinks(config.count));
       return std::make_unique<SonarSimulator>(getNodeHandle(), managerContext(), config, RobotFrames::read(pnh),
                                               std::move(mounts), getName(),
                                               readDiagnosticPeriod(pnh));

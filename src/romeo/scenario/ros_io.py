@@ -19,6 +19,12 @@ START_TIMEOUT = 120.0  # s of wall time for the first hold: time starts once the
 TOLERANCE = 1e-6  # s: stamps compared as the clock computes them (to the nanosecond)
 
 
+def subscribe(*args, **kwargs):
+    """A subscriber without Nagle's algorithm: the last message of a seed, written behind an unacknowledged
+    one, would otherwise wait for the receiver's delayed ACK (the end-of-seed hold waited 45-59 ms)."""
+    return rospy.Subscriber(*args, tcp_nodelay=True, **kwargs)
+
+
 def _reset_type():
     try:
         from romeo.srv import ResetSimulation
@@ -36,16 +42,16 @@ class Simulation:
         self.last_stamp = None  # the newest ground_truth stamp seen, of whichever seed
         ns = "/" + scenario.vehicles[0].ns
         self._ns = ns
-        self._subs = [rospy.Subscriber(ns + "/ground_truth", Odometry, self._gt, queue_size=1000, tcp_nodelay=True),
-                      rospy.Subscriber(ns + "/cmd", DriveCommand, lambda m: recorder.command(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000, tcp_nodelay=True),
-                      rospy.Subscriber(ns + "/dcx", DcxState, lambda m: recorder.dcx(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000, tcp_nodelay=True),
-                      rospy.Subscriber(ns + "/clearance", Clearance, lambda m: recorder.clearance(
-                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000, tcp_nodelay=True),
-                      rospy.Subscriber(ns + "/collision", Collision, self._collision, queue_size=100, tcp_nodelay=True)]
+        self._subs = [subscribe(ns + "/ground_truth", Odometry, self._gt, queue_size=1000),
+                      subscribe(ns + "/cmd", DriveCommand, lambda m: recorder.command(
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
+                      subscribe(ns + "/dcx", DcxState, lambda m: recorder.dcx(
+                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
+                      subscribe(ns + "/clearance", Clearance, lambda m: recorder.clearance(
+                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000),
+                      subscribe(ns + "/collision", Collision, self._collision, queue_size=100)]
         if scenario.actors != "none":
-            self._subs.append(rospy.Subscriber("/actors/states", ActorStates, self._actors, queue_size=1000, tcp_nodelay=True))
+            self._subs.append(subscribe("/actors/states", ActorStates, self._actors, queue_size=1000))
         self._ran = False  # a seed has run
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)

@@ -3,11 +3,19 @@
 namespace romeo
 {
 
+std::vector<std::string> sonarLinks(int count)
+{
+  std::vector<std::string> links;
+  for (int i = 0; i < count; ++i)
+    links.push_back("sonar_" + std::to_string(i) + "_link");
+  return links;
+}
+
 std::vector<std::string> sonarFrameIds(const RobotFrames& frames, int count)
 {
   std::vector<std::string> ids;
-  for (int i = 0; i < count; ++i)
-    ids.push_back(frames.frame("sonar_" + std::to_string(i) + "_link"));
+  for (const std::string& link : sonarLinks(count))
+    ids.push_back(frames.frame(link));
   return ids;
 }
 

@@ -26,6 +26,9 @@ struct SonarPublisherConfig
   double range_max = 0.0;              ///< m
 };
 
+/// The ring's URDF link names, sonar_<i>_link for i < count (unprefixed: where each sonar is mounted).
+std::vector<std::string> sonarLinks(int count);
+
 /// Frame ids <prefix>/sonar_<i>_link for i < count.
 std::vector<std::string> sonarFrameIds(const RobotFrames& frames, int count);
 
