@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The scenario runner's parts around a run, without a master: the command lines it starts
-(romeo.scenario.processes: every argument it passes is one that launch/sim.launch, for one vehicle, or
-launch/fleet.launch, for several, declares, since roslaunch refuses an unknown one only when the run starts;
+(romeo.scenario.processes: every argument it passes is one that launch/fleet.launch declares, for one vehicle
+or several, since roslaunch refuses an unknown one only when the run starts;
 the fleet file in fleet.launch's format), its command line as a user and as rostest give it, its verdict
 against the expectation, and the report's table and picture. Usage: test_scenario_runner.py [--junit FILE]."""
 import os
@@ -39,16 +39,20 @@ def arguments(command):
 
 
 class Launch(unittest.TestCase):
-    def test_one_vehicle_runs_sim_launch_with_its_pose_and_seed(self):
+    def test_one_vehicle_runs_fleet_launch_with_its_pose_and_seed(self):
+        # fleet_manager's worker pool, not sim.launch's stock manager: a seed about a quarter cheaper
         s = schema.parse(FILE.replace(", {robot_id: 4, x: 0, y: 12}", ""), "two.yaml")
-        command, clock = sim_command(s, 7, 0.0, ["/guidance"])
-        self.assertEqual((command[:3], clock), (["roslaunch", "romeo", "sim.launch"], "/sim_clock"))
-        args = arguments(command)
-        self.assertEqual(set(args) - declared("sim.launch"), set())
-        self.assertEqual(args, {"robot_id": "3", "x": "1.5", "y": "-2.0", "orientation_deg": "90.0",
-                                "use_sim_time": "true", "real_time_factor": "0", "autostart": "false", "clock_period": "0.05",
-                                "seed": "7", "world": "/w/campus.bt", "actors": "none",
-                                "participants": "[/guidance]"})
+        with tempfile.TemporaryDirectory() as logs:
+            command, clock = sim_command(s, 7, 0.0, ["/guidance"], logs)
+            self.assertEqual((command[:3], clock), (["roslaunch", "romeo", "fleet.launch"], "/fleet_manager/sim_clock"))
+            args = arguments(command)
+            self.assertEqual(set(args) - declared("fleet.launch"), set())
+            self.assertEqual(args, {"fleet": os.path.join(logs, "fleet.yaml"),
+                                    "use_sim_time": "true", "real_time_factor": "0", "autostart": "false",
+                                    "clock_period": "0.05", "seed": "7", "world": "/w/campus.bt", "actors": "none",
+                                    "participants": "[/guidance]"})
+            with open(args["fleet"]) as f:  # kept with the run's logs
+                self.assertEqual(yaml.safe_load(f), {"vehicles": [{"id": 3, "x": 1.5, "y": -2.0, "orientation": 90.0}]})
 
     def test_actors_are_published_at_the_scenarios_actor_states_rate(self):
         s = schema.parse(FILE.replace(", {robot_id: 4, x: 0, y: 12}", ""), "two.yaml")

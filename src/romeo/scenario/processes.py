@@ -1,5 +1,5 @@
 """The processes a scenario run starts (ROS layer, no rospy): a roscore if no master runs, the simulator
-(sim.launch, or fleet.launch for several vehicles) and the system under test, each a roslaunch in a
+(fleet.launch, for one vehicle too) and the system under test, each a roslaunch in a
 process group of its own, stopped with SIGINT (roslaunch's own shutdown), SIGKILL after a bounded wait."""
 import os
 import signal
@@ -26,8 +26,9 @@ def stop_group(p, wait):
         p.wait()
 
 
-def sim_command(scenario, seed, real_time_factor, participants):
-    """The roslaunch command line of the simulator, and the namespace of its clock's services."""
+def sim_command(scenario, seed, real_time_factor, participants, directory=None):
+    """The roslaunch command line of the simulator, and the namespace of its clock's services. The fleet file
+    it launches is written to directory/fleet.yaml (the run's logs, kept with them), or to a temporary file."""
     # /clock every control period, not every step: every node of the graph that keeps ROS time hears it (the
     # guidance, sim_clock's loader), and the lockstep does not need it (docs/performance.md).
     common = ["use_sim_time:=true", "real_time_factor:=%g" % real_time_factor, "autostart:=false", "clock_period:=0.05",
@@ -35,14 +36,18 @@ def sim_command(scenario, seed, real_time_factor, participants):
               "participants:=%s" % yaml.safe_dump(participants, default_flow_style=True).strip()]
     if scenario.actors != "none":
         common.append("actors_states_rate:=%g" % scenario.actor_states_rate)
-    if len(scenario.vehicles) == 1:
-        v = scenario.vehicles[0]
-        return (["roslaunch", "romeo", "sim.launch", "robot_id:=%d" % v.robot_id, "x:=%r" % v.x, "y:=%r" % v.y,
-                 "orientation_deg:=%r" % v.orientation_deg] + common, "/sim_clock")
+    # One vehicle too: fleet_manager runs its nodelets on romeo's worker pool, where sim.launch's stock
+    # nodelet manager hands every callback from its dispatch thread to a worker; the same streams bit for
+    # bit, a seed about a quarter cheaper (docs/performance.md#scenarios-seeds-through-reset).
     fleet = {"vehicles": [{"id": v.robot_id, "x": v.x, "y": v.y, "orientation": v.orientation_deg}
                           for v in scenario.vehicles]}
-    fd, path = tempfile.mkstemp(prefix="scenario_%s_" % scenario.name, suffix="_fleet.yaml")
-    with os.fdopen(fd, "w") as f:
+    if directory is None:
+        fd, path = tempfile.mkstemp(prefix="scenario_%s_" % scenario.name, suffix="_fleet.yaml")
+        f = os.fdopen(fd, "w")
+    else:
+        path = os.path.join(directory, "fleet.yaml")
+        f = open(path, "w")
+    with f:
         yaml.safe_dump(fleet, f)
     return ["roslaunch", "romeo", "fleet.launch", "fleet:=%s" % path] + common, "/fleet_manager/sim_clock"
 

@@ -29,7 +29,7 @@ def _reset_type():
     try:
         from romeo.srv import ResetSimulation
     except ImportError:
-        raise RuntimeError("this romeo has no romeo/ResetSimulation service type (/sim_clock/reset)")
+        raise RuntimeError("this romeo has no romeo/ResetSimulation service type (sim_clock/reset)")
     return ResetSimulation
 
 

@@ -137,7 +137,7 @@ def run(args):
     try:
         procs.ensure_master()
         participants = sut_nodes(scenario) if args.participants is None else _participants(args.participants)
-        command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants)
+        command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants, procs.log_dir)
         procs.start("simulator", command)
         stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
         recorder = Recorder(scenario, stop_at_collision)
