@@ -13,17 +13,23 @@ import yaml
 STOP_WAIT = 15.0  # s of wall time a roslaunch gets to stop its nodes after SIGINT
 
 
+def stop_groups(ps, wait):
+    """Stops processes ps and their process groups together: SIGINT to each (roslaunch's and the runner's own
+    shutdown), SIGKILL to those still running after wait s of wall time (one wait for all, not one each)."""
+    live = [p for p in ps if p.poll() is None]
+    for p in live:
+        os.killpg(p.pid, signal.SIGINT)
+    deadline = time.monotonic() + wait
+    for p in live:
+        try:
+            p.wait(max(0.0, deadline - time.monotonic()))
+        except subprocess.TimeoutExpired:
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+
+
 def stop_group(p, wait):
-    """Stops process p and its process group: SIGINT (roslaunch's and the runner's own shutdown), SIGKILL after
-    wait s of wall time."""
-    if p.poll() is not None:
-        return
-    os.killpg(p.pid, signal.SIGINT)
-    try:
-        p.wait(wait)
-    except subprocess.TimeoutExpired:
-        os.killpg(p.pid, signal.SIGKILL)
-        p.wait()
+    stop_groups([p], wait)
 
 
 def sim_command(scenario, seed, real_time_factor, participants, directory=None):
@@ -56,13 +62,32 @@ def sut_command(scenario):
     return ["roslaunch", scenario.sut_launch] + ["%s:=%s" % kv for kv in sorted(scenario.sut_args.items())]
 
 
-def sut_nodes(scenario):
-    """The node names the system under test's launch file starts (roslaunch --nodes): its participants."""
-    out = subprocess.run(["roslaunch", "--nodes"] + sut_command(scenario)[1:], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, universal_newlines=True, timeout=60)
-    if out.returncode != 0:
-        raise RuntimeError("roslaunch --nodes %s: %s" % (scenario.sut_launch, out.stderr.strip()))
-    return [line.strip() for line in out.stdout.splitlines() if line.strip().startswith("/")]
+class SutNodes:
+    """The node names the system under test's launch file starts (roslaunch --nodes): its participants. Asked
+    at construction, in a process of its own (it needs no master), answered by get(): the runner starts the
+    master meanwhile."""
+
+    def __init__(self, scenario):
+        self._launch = scenario.sut_launch
+        self._p = subprocess.Popen(["roslaunch", "--nodes"] + sut_command(scenario)[1:], stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, universal_newlines=True)
+
+    def get(self, timeout=60.0):
+        try:
+            out, err = self._p.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self._p.kill()
+            self._p.communicate()
+            raise RuntimeError("roslaunch --nodes %s: no answer within %.0f s" % (self._launch, timeout))
+        if self._p.returncode != 0:
+            raise RuntimeError("roslaunch --nodes %s: %s" % (self._launch, err.strip()))
+        return [line.strip() for line in out.splitlines() if line.strip().startswith("/")]
+
+    def cancel(self):
+        if self._p.poll() is None:
+            self._p.kill()
+            self._p.communicate()
+
 
 
 class Processes:
@@ -104,7 +129,10 @@ class Processes:
                     name, p.returncode, what, os.path.join(self.log_dir, name + ".log")))
 
     def stop(self):
-        for name, p, log in reversed(self._started):
-            stop_group(p, STOP_WAIT)
+        """Stops the launches together, then the roscore if it started one (their nodes unregister from it)."""
+        master = [p for name, p, _ in self._started if name == "roscore"]
+        stop_groups([p for name, p, _ in self._started if name != "roscore"], STOP_WAIT)
+        stop_groups(master, STOP_WAIT)
+        for _, _, log in self._started:
             log.close()
         self._started = []

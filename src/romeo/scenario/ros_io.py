@@ -139,9 +139,30 @@ class Simulation:
             time.sleep(0.01)
         return held
 
+    def _connect(self, check):
+        """Waits until each subscriber is connected to its topic's publishers: the simulation's own (ground_truth,
+        dcx, clearance, collision, /actors/states) always, cmd if anyone publishes it. A subscriber connects on
+        its own thread some time after the publisher appears (rospy retries a refused connection a second
+        later), and time may start before: a seed's first messages would be lost."""
+        master = rosgraph.Master(rospy.get_name())
+        deadline = time.monotonic() + HOLD_TIMEOUT
+        while True:
+            published = {topic for topic, _ in master.getSystemState()[0]}
+            missing = [sub.resolved_name for sub in self._subs if sub.get_num_connections() == 0 and
+                       (sub.resolved_name in published or sub.resolved_name != self._ns + "/cmd")]
+            if not missing:
+                return
+            check()
+            if time.monotonic() > deadline:
+                raise RuntimeError("the runner's subscribers to %s have no connection to a publisher after %.0f s"
+                                   % (", ".join(missing), HOLD_TIMEOUT))
+            time.sleep(0.01)
+
     def run_seed(self, seed, progress_timeout, check):
         """Resets to `seed`, runs until the recorder says the seed ended, holds; the seed's Track."""
         held = self._hold(check, HOLD_TIMEOUT if self._ran else START_TIMEOUT)
+        if not self._ran:
+            self._connect(check)  # held: nothing of the seed is published before the reset below
         self._settle(held, check)  # nothing of the time before is still on its way
         # before the reset: what it publishes is the seed's
         self._rec.begin(seed, fresh=not self._ran and abs(held - self._start) <= TOLERANCE)

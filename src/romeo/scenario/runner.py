@@ -10,10 +10,11 @@ import signal
 import sys
 import time
 
+import rosgraph
 import rospkg
 
 from romeo.scenario import criteria, jobs, junit, outcome, report, schema, world_plan
-from romeo.scenario.processes import Processes, sim_command, sut_command, sut_nodes
+from romeo.scenario.processes import Processes, SutNodes, sim_command, sut_command
 from romeo.scenario.recorder import Recorder
 
 READY_TIMEOUT = 120.0  # s of wall time for the simulator's services and the participants' joins
@@ -133,18 +134,25 @@ def run(args):
     from rospy.exceptions import ROSException  # rospy and romeo's messages only when running
     from romeo.scenario.ros_io import Simulation
     procs = Processes(args.logs or os.path.join(report_dir, "logs"))
-    results, seconds, outcomes, error = {}, {}, {}, None
+    results, seconds, outcomes, error, nodes = {}, {}, {}, None, None
     try:
+        # What starts takes seconds of wall time each: roslaunch --nodes runs while the master starts, and the
+        # system under test starts beside the simulator (its participants join once the clock serves
+        # /lockstep/join; time starts only when they have, at sim.start()).
+        nodes = SutNodes(scenario) if args.participants is None else None
         procs.ensure_master()
-        participants = sut_nodes(scenario) if args.participants is None else _participants(args.participants)
+        participants = nodes.get() if nodes else _participants(args.participants)
         command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants, procs.log_dir)
+        # fleet.launch sets it too, but the system under test may read it first: its nodes then keep ROS time
+        # from /clock from their start
+        rosgraph.Master("/scenario_runner").setParam("/use_sim_time", True)
         procs.start("simulator", command)
+        procs.start("system_under_test", sut_command(scenario))
         stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
         recorder = Recorder(scenario, stop_at_collision)
         sim = Simulation(scenario, clock, recorder)
         procs.wait(sim.ready, READY_TIMEOUT, "simulator services under %s" % clock)
         sim.publish_path()
-        procs.start("system_under_test", sut_command(scenario))
         sim.start()
         print("scenario %s: %d seeds, %s, participants %s" % (scenario.name, len(scenario.seeds),
               "flat out" if args.real_time_factor == 0 else "real-time factor %g" % args.real_time_factor,
@@ -171,6 +179,8 @@ def run(args):
     except (RuntimeError, ROSException) as e:  # ROSException: a service call that failed (rospy's own)
         error = str(e)
     finally:
+        if nodes:
+            nodes.cancel()
         procs.stop()
     if args.outcomes:  # a job of --jobs: the runner that started it reports
         if error:
