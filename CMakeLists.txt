@@ -25,7 +25,7 @@ find_package(GeographicLib REQUIRED)
 catkin_python_setup()
 
 add_message_files(FILES ActorState.msg ActorStates.msg ActorSync.msg Clearance.msg Collision.msg ConsumedSecond.msg DriveCommand.msg DcxState.msg FleetStep.msg
-  FleetAdvance.msg LockstepInputs.msg LockstepAnswer.msg)
+  FleetAdvance.msg LockstepInputs.msg LockstepAnswer.msg TruthBatch.msg)
 add_service_files(FILES JoinLockstep.srv ResetSimulation.srv SetPose.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
@@ -213,6 +213,7 @@ add_library(romeo_ros
   src/ros/control/set_pose_service.cpp
   src/ros/sim/sonar_sampler.cpp
   src/ros/sim/sonar_simulator.cpp
+  src/ros/sim/truth_batch_publisher.cpp
   src/ros/sim/truth_feed.cpp
   src/ros/sim/truth_state.cpp
   src/ros/sim/worker_pool.cpp

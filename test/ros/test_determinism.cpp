@@ -69,7 +69,7 @@ std::vector<std::uint8_t> serialize(const M& m)
 // master lists no other, so a new topic cannot be left out).
 const std::vector<std::string>& perRobotTopics()
 {
-  static const std::vector<std::string> topics = { "ground_truth", "dcx",      "odom",     "joint_states", "scan",
+  static const std::vector<std::string> topics = { "ground_truth", "ground_truth_batch", "dcx", "odom", "joint_states", "scan",
                                                    "gps/fix",      "gps/vel",  "gyro",     "cmd",          "sonar/0",
                                                    "sonar/1",      "sonar/2",  "sonar/3",  "sonar/4",      "sonar/5",
                                                    "sonar/6",      "sonar/7",  "collision", "clearance",

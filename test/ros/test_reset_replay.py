@@ -15,6 +15,7 @@ import rospy
 import rostest
 from nav_msgs.msg import Odometry
 
+from romeo.msg import TruthBatch
 from romeo.srv import ResetSimulation, SetPose, StepSimulation
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -24,7 +25,7 @@ T = 3.0      # s: the runs are compared up to here (time starts at 1 s)
 AFTER = 4.07  # s: each run goes on to here, so that every message up to T is in (each topic is in order); off
               # the guidance's 0.05 s grid, so that it holds inputs of the old run not yet announced at a reset
 NS = "/romeo1/"
-TOPICS = [NS + t for t in ("ground_truth", "odom", "dcx", "joint_states", "scan", "gps/fix", "gps/vel", "gyro",
+TOPICS = [NS + t for t in ("ground_truth", "ground_truth_batch", "odom", "dcx", "joint_states", "scan", "gps/fix", "gps/vel", "gyro",
                            "sonar/0", "sonar/4", "clearance", "cmd")] + ["/actors/states"]
 NOISY = [NS + "scan", NS + "gps/fix", NS + "gyro"]
 
@@ -82,6 +83,8 @@ class ResetReplay(unittest.TestCase):
                 self.assertEqual(seqs, sorted(set(seqs)), t + ": header.seq repeats or goes back")
             for t in NOISY:
                 self.assertTrue(unnumbered(runs[t][1], T) != unnumbered(runs[t][0], T), t + ": seed 5 gave seed 3's")
+            self.batches_are_ground_truth(runs[NS + "ground_truth_batch"][0], runs[NS + "ground_truth"][0],
+                                          runs[NS + "dcx"][0])
             # The guidance varies its commands (it reads its inputs), so equal commands say something.
             self.assertGreater(len(set(unnumbered(runs[NS + "cmd"][0], T))), 3)
 
@@ -113,6 +116,30 @@ class ResetReplay(unittest.TestCase):
         o0, o1 = decoded(Odometry, odom_before[2]), decoded(Odometry, odom_after[2])
         self.assertLess(math.hypot(o1.pose.pose.position.x - o0.pose.pose.position.x,
                                    o1.pose.pose.position.y - o0.pose.pose.position.y), 0.2)
+
+    def batches_are_ground_truth(self, batches, truths, dcx):
+        """ground_truth_batch: each batch the five steps of a control period, ending with dcx's stamp, every
+        sample what ground_truth of its stamp carries, no step missing or twice."""
+        batches = [decoded(TruthBatch, m[2]) for m in batches]
+        truths = {m[1]: decoded(Odometry, m[2]) for m in truths}
+        self.assertEqual([b.header.stamp.to_nsec() for b in batches], [m[1] for m in dcx][:len(batches)])
+        samples = []
+        for b in batches:
+            self.assertEqual(len(b.stamps), 5, "a batch of %d samples" % len(b.stamps))
+            self.assertEqual(b.header.stamp, b.stamps[-1])
+            samples += [(b.stamps[i].to_nsec(), b.x[i], b.y[i], b.yaw[i], b.speed[i], b.yaw_rate[i])
+                        for i in range(len(b.stamps))]
+        end = samples[-1][0]
+        self.assertEqual([s[0] for s in samples], sorted(t for t in truths if t <= end))
+        moved = 0
+        for stamp, x, y, yaw, speed, yaw_rate in samples:
+            g = truths[stamp]
+            p = g.pose.pose.position
+            self.assertEqual((x, y, speed, yaw_rate), (p.x, p.y, g.twist.twist.linear.x, g.twist.twist.angular.z),
+                             "the sample at %d ns" % stamp)
+            self.assertLess(abs(math.remainder(yaw - yaw_of(g), 2 * math.pi)), 1e-9, "the sample at %d ns" % stamp)
+            moved += speed != 0.0
+        self.assertGreater(moved, len(samples) // 2)  # the vehicle moves: equal samples say something
 
 
 def decoded(cls, raw):

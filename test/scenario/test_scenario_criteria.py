@@ -9,7 +9,7 @@ import unittest
 
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
 from romeo.scenario import criteria, schema
-from romeo.scenario.recorder import Recorder, yaw_of
+from romeo.scenario.recorder import Recorder
 from romeo.scenario.track import Track
 
 SCENARIO = """\
@@ -185,6 +185,24 @@ class Recording(unittest.TestCase):
             tr = rec.finish()
             self.assertEqual((tr.end_reason, tr.end, len(tr.gt)), ("collision", 2.5, 251) if stop else ("stopped", 3.0, 301))
 
+    def test_batches_numbered_by_their_first_sample(self):
+        # ground_truth_batch (ros_io): a batch's header.seq goes with its first sample, the others have none
+        rec = Recorder(scenario(), stop_at_collision=True)
+
+        def batch(t0, seq):  # the five steps after t0
+            for i in range(5):
+                rec.ground_truth(t0 + 0.01 * (i + 1), 0.0, t0, 0.0, 1.0, 0.0, seq if i == 0 else None)
+        self.seed(rec, 0, 1.0)
+        for k in range(10):
+            batch(1.0 + 0.05 * k, k)
+        self.assertEqual(len(rec.finish().gt), 50)
+        self.seed(rec, 1, 1.0)
+        batch(1.5, 10)  # the old run's last batch, still on its way after the reset: not the seed's
+        for k in range(4):
+            batch(1.0 + 0.05 * k, 11 + k)
+        tr = rec.finish()
+        self.assertEqual((len(tr.gt), round(tr.gt[0][0], 9), round(tr.gt[-1][0], 9)), (20, 0.01, 0.2))
+
     def test_ground_truth_up_to_the_end_counts_whichever_link_came_first(self):
         rec = Recorder(scenario(), stop_at_collision=True)
         self.seed(rec, 0, 0.0)
@@ -267,10 +285,6 @@ class Recording(unittest.TestCase):
         self.seed(rec, 1, 1.0)
         self.feed(rec, 1.0, 1.0, seq=500)
         self.assertEqual(len(rec.finish().gt), 101)
-
-    def test_yaw_of_a_quaternion(self):
-        for yaw in (0.0, 1.0, -2.5, math.pi / 2):
-            self.assertAlmostEqual(yaw_of(0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)), yaw)
 
 
 if __name__ == "__main__":

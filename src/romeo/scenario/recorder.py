@@ -2,25 +2,22 @@
 sorted into the seed they belong to, and when the seed ends (the goal reached, a collision when that ends
 a seed, or the time limit). Called from the subscribers' threads; the runner waits on `ended`.
 
-A reset restarts simulated time and the messages' header.seq, so a message of the seed before may still
-arrive after the next seed has begun. Each topic has one publisher, and a link delivers in order, with stamps
+A reset restarts simulated time (header.seq counts on), so a message of the seed before may still arrive
+after the next seed has begun. Each topic has one publisher, and a link delivers in order, with stamps
 and seq increasing: on each topic, the seed's messages are those from the first one whose stamp or seq is
 not above the message before it (time went back to the start) on, or from a later one whose stamp is not
 above the one before (the launch's own start, then the reset's). A topic without a message before the seed
 takes its first message as the seed's; collisions are sparse and taken as they come. The runner begins a
 seed before it asks for the reset, so whatever the reset publishes counts for the new seed; and before a
-reset it holds the clock and waits until ground_truth, clearance and dcx have arrived up to the hold
-(ros_io), so for those nothing of the time before is on its way."""
+reset it holds the clock and waits until ground_truth, clearance and dcx have arrived up to the last control
+period before the hold (ros_io), so for those nothing of the time before is on its way. ground_truth comes
+in batches (ros_io, ground_truth_batch): a batch's header.seq goes with its first sample, the others have
+none."""
 import math
 import threading
 
 from romeo.scenario.criteria import in_goal
 from romeo.scenario.track import Track
-
-
-def yaw_of(qx, qy, qz, qw):
-    """REP-103 yaw (rad) of a quaternion."""
-    return math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
 
 
 class Recorder:

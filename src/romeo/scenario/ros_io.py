@@ -7,14 +7,13 @@ import time
 import rosgraph
 import rospy
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import Path
 from std_srvs.srv import Empty, Trigger
 
-from romeo.msg import ActorStates, Clearance, Collision, DcxState, DriveCommand
-from romeo.scenario.recorder import yaw_of
+from romeo.msg import ActorStates, Clearance, Collision, DcxState, DriveCommand, TruthBatch
 from romeo.srv import StepSimulation
 
-HOLD_TIMEOUT = 30.0  # s of wall time for the last ground_truth of a hold to arrive, and for a hold to begin
+HOLD_TIMEOUT = 30.0  # s of wall time for the last messages before a hold to arrive, and for a hold to begin
 START_TIMEOUT = 120.0  # s of wall time for the first hold: time starts once the participants have joined
 TOLERANCE = 1e-6  # s: stamps compared as the clock computes them (to the nanosecond)
 
@@ -39,10 +38,11 @@ class Simulation:
     def __init__(self, scenario, clock, recorder):
         rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
         self._scenario, self._clock, self._rec = scenario, clock, recorder
-        self.last_stamp = None  # the newest ground_truth stamp seen, of whichever seed
         ns = "/" + scenario.vehicles[0].ns
         self._ns = ns
-        self._subs = [subscribe(ns + "/ground_truth", Odometry, self._gt, queue_size=1000),
+        # Every step's truth, one message per control period (ground_truth_batch) rather than one per step:
+        # the same samples for a fifth of the messages (docs/performance.md#scenarios-seeds-through-reset).
+        self._subs = [subscribe(ns + "/ground_truth_batch", TruthBatch, self._gt, queue_size=1000),
                       subscribe(ns + "/cmd", DriveCommand, lambda m: recorder.command(
                           m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
                       subscribe(ns + "/dcx", DcxState, lambda m: recorder.dcx(
@@ -59,10 +59,9 @@ class Simulation:
         self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
 
     def _gt(self, m):
-        p, q, tw = m.pose.pose.position, m.pose.pose.orientation, m.twist.twist
-        stamp = m.header.stamp.to_sec()
-        self._rec.ground_truth(stamp, p.x, p.y, yaw_of(q.x, q.y, q.z, q.w), tw.linear.x, tw.angular.z, m.header.seq)
-        self.last_stamp = stamp
+        for i, stamp in enumerate(m.stamps):  # the batch's number goes with its first sample
+            self._rec.ground_truth(stamp.to_sec(), m.x[i], m.y[i], m.yaw[i], m.speed[i], m.yaw_rate[i],
+                                   m.header.seq if i == 0 else None)
 
     def _actors(self, m):
         states = [(a.name, a.pose.position.x, a.pose.position.y) for a in m.actors]
@@ -117,7 +116,7 @@ class Simulation:
         rospy.ServiceProxy(self._service("start"), Empty)()
 
     def _hold(self, check, timeout=HOLD_TIMEOUT):
-        """Holds the clock (step 0) and waits for the ground_truth stamped at the hold; returns that time."""
+        """Holds the clock (step 0); returns the time it holds at (what came before it: _settle)."""
         step = rospy.ServiceProxy(self._service("step"), StepSimulation)
         deadline = time.monotonic() + timeout
         while True:  # a step before time starts (participants still joining) answers false and holds there
@@ -127,17 +126,7 @@ class Simulation:
             check()
             if time.monotonic() > deadline:
                 raise RuntimeError("%s 0: %s" % (self._service("step"), answer.message))
-        held = answer.held_at.to_sec()
-        if abs(held - self._start) <= TOLERANCE:
-            return held  # held at the start: no step was made, no ground_truth published since time (re)started
-        deadline = time.monotonic() + HOLD_TIMEOUT
-        while self.last_stamp is None or abs(self.last_stamp - held) > TOLERANCE:
-            check()
-            if time.monotonic() > deadline:
-                raise RuntimeError("held at %.3f s, but the last ground_truth on %s/ground_truth is stamped %s"
-                                   % (held, self._ns, self.last_stamp))
-            time.sleep(0.01)
-        return held
+        return answer.held_at.to_sec()
 
     def _connect(self, check):
         """Waits until each subscriber is connected to its topic's publishers: the simulation's own (ground_truth,
@@ -188,16 +177,17 @@ class Simulation:
         return self._rec.finish()
 
     def _settle(self, held, check):
-        """Waits until clearance and dcx, published every control period, have their last message at or
-        before `held` in: what was published before the hold is then recorded (other links than
-        ground_truth's)."""
+        """Waits until ground_truth_batch, clearance and dcx, published every control period, have their last
+        message at or before `held` in: what was published before the hold is then recorded (the steps after
+        the last period's batch are not published before a reset, nor needed: a seed ends at a sample that
+        came in)."""
         due = held - self._period + TOLERANCE
         if due < self._start:
-            return
+            return  # held within the first period: nothing published since time (re)started
         deadline = time.monotonic() + HOLD_TIMEOUT
-        while any(self._rec.last.get(k, (-1.0,))[0] < due for k in ("clearance", "dcx")):
+        while any(self._rec.last.get(k, (-1.0,))[0] < due for k in ("gt", "clearance", "dcx")):
             check()
             if time.monotonic() > deadline:
-                raise RuntimeError("held at %.3f s, but the last clearance and dcx are stamped %s" % (
-                    held, {k: self._rec.last.get(k) for k in ("clearance", "dcx")}))
+                raise RuntimeError("held at %.3f s, but the last ground_truth_batch, clearance and dcx are stamped %s"
+                                   % (held, {k: self._rec.last.get(k) for k in ("gt", "clearance", "dcx")}))
             time.sleep(0.01)

@@ -43,6 +43,7 @@ MotionSimulator::MotionSimulator(ros::NodeHandle nh, ManagerContext& context, co
   // Outgoing queues hold about a second: a subscriber in another process that stalls briefly while the
   // simulation runs faster than real time must not lose messages.
   truth_pub_ = NumberedPublisher::advertise<nav_msgs::Odometry>(nh_, "ground_truth", 200);
+  truth_batch_ = std::make_unique<TruthBatchPublisher>(nh_, frames_.world, frames_.base, config_.stepsPerControl());
   // On its own (wall time, or a clock from another process) the model follows a ROS timer; with a
   // romeo/SimClock in this manager, the clock hands every tick to this nodelet's queue instead.
   {
@@ -112,7 +113,8 @@ void MotionSimulator::step(const ros::Time& stamp)
   // posted before anything is published.
   postTruth(stamp);
   // The original HAM's control thread: the motor controller reports once per control period.
-  if (++steps_since_control_ >= config_.stepsPerControl())
+  const bool control = ++steps_since_control_ >= config_.stepsPerControl();
+  if (control)
   {
     steps_since_control_ = 0;
     dcx_publisher_.publish(stamp, dcx_sensor_.measure(model_.state(), config_.control_period));
@@ -120,6 +122,9 @@ void MotionSimulator::step(const ros::Time& stamp)
     collision_->control(model_.state(), stamp);
   }
   publishTruth(stamp);
+  truth_batch_->add(stamp, model_.state());
+  if (control)
+    truth_batch_->publish();
   barrier_.report(stamp);
   ++steps_;
   last_step_ns_ = static_cast<std::int64_t>(stamp.toNSec());

@@ -3,7 +3,8 @@
 // loaded machine is made up at the next tick); every control_period it
 // publishes the DCX data and the joint states. Sensor simulators take their timing from the
 // ground_truth stamps, so the whole vehicle follows this one clock.
-// Topics (relative to the robot's namespace): cmd, cmd_vel (in), dcx, ground_truth, joint_states (out);
+// Topics (relative to the robot's namespace): cmd, cmd_vel (in), dcx, ground_truth, ground_truth_batch (every
+// step's truth, once per control period), joint_states (out);
 // collision, clearance, collision_markers and the service clear_collision (its CollisionMonitor).
 // In hil.launch cmd and dcx are remapped to the DCX emulator's internal topics (hil/cmd, hil/dcx) and
 // cmd_vel to hil/cmd_vel, so the vehicle is driven, and measured, through the DCX serial line and its
@@ -41,6 +42,7 @@
 #include "romeo/core/control/teleport.h"
 #include "romeo/ros/control/set_pose_service.h"
 #include "romeo/ros/sim/collision_monitor.h"
+#include "romeo/ros/sim/truth_batch_publisher.h"
 
 namespace romeo
 {
@@ -88,6 +90,7 @@ private:
   JointStatesPublisher joints_publisher_;
   StepGrid grid_;  ///< which steps each timer tick is due
   NumberedPublisher truth_pub_;
+  std::unique_ptr<TruthBatchPublisher> truth_batch_;  ///< ground_truth_batch, every control period
   std::mutex timer_mutex_;  ///< timer_ is made in the constructor and stopped from its own callback
   ros::Timer timer_;
   int body_;  ///< handle in the manager's FleetRegistry
