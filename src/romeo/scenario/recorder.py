@@ -27,6 +27,7 @@ class Recorder:
     def __init__(self, scenario, stop_at_collision):
         self._scenario, self._stop_at_collision = scenario, stop_at_collision
         self._lock = threading.Lock()
+        self._arrived = threading.Condition(self._lock)  # notified by every message (wait_last)
         self._track, self._start = None, None
         self.ended = threading.Event()
         self.last = {}  # per topic, (stamp, seq) of the newest message received, of whichever seed
@@ -55,6 +56,7 @@ class Recorder:
         """True if a message on `topic` belongs to the seed (and before its end)."""
         prev = self.last.get(topic)
         self.last[topic] = (stamp, seq)
+        self._arrived.notify_all()
         if self._track is None:
             return False
         if gated and topic not in self._in_seed:
@@ -67,6 +69,12 @@ class Recorder:
             # first seed of a launch); the seed's messages start here, as after any other reset.
             self._rows.pop(topic, None)
         return self._end_stamp is None or stamp <= self._end_stamp + 1e-9
+
+    def wait_last(self, topics, due, timeout):
+        """Waits up to timeout s of wall time until the newest message of each of topics ("gt", "clearance",
+        "dcx", ...) is stamped at or after due (s); returns whether they are."""
+        with self._arrived:
+            return self._arrived.wait_for(lambda: all(self.last.get(k, (-1.0,))[0] >= due for k in topics), timeout)
 
     def _end(self, stamp, reason):
         if self._end_stamp is None:

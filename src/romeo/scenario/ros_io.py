@@ -53,6 +53,7 @@ class Simulation:
         if scenario.actors != "none":
             self._subs.append(subscribe("/actors/states", ActorStates, self._actors, queue_size=1000))
         self._ran = False  # a seed has run
+        self._proxies = {}  # the clock's services, by name (_call)
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)
         self._period = rospy.get_param(ns + "/motion/control_period", 0.05)
@@ -73,6 +74,14 @@ class Simulation:
 
     def _service(self, name):
         return self._clock + "/" + name
+
+    def _call(self, name, srv_type, **request):
+        """Calls the clock's service `name` through a proxy kept for the run: one lookup and one connection,
+        not one of each per call (four calls a seed)."""
+        proxy = self._proxies.get(name)
+        if proxy is None:
+            proxy = self._proxies[name] = rospy.ServiceProxy(self._service(name), srv_type, persistent=True)
+        return proxy(**request)
 
     def _served(self, names):
         master = rosgraph.Master(rospy.get_name())
@@ -113,14 +122,13 @@ class Simulation:
         self._path_pub.publish(msg)
 
     def start(self):
-        rospy.ServiceProxy(self._service("start"), Empty)()
+        self._call("start", Empty)
 
     def _hold(self, check, timeout=HOLD_TIMEOUT):
         """Holds the clock (step 0); returns the time it holds at (what came before it: _settle)."""
-        step = rospy.ServiceProxy(self._service("step"), StepSimulation)
         deadline = time.monotonic() + timeout
         while True:  # a step before time starts (participants still joining) answers false and holds there
-            answer = step(0)
+            answer = self._call("step", StepSimulation, steps=0)
             if answer.success:
                 break
             check()
@@ -156,12 +164,12 @@ class Simulation:
         # before the reset: what it publishes is the seed's
         self._rec.begin(seed, fresh=not self._ran and abs(held - self._start) <= TOLERANCE)
         self._ran = True
-        answer = rospy.ServiceProxy(self._service("reset"), _reset_type())(use_seed=True, seed=seed)
+        answer = self._call("reset", _reset_type(), use_seed=True, seed=seed)
         if not answer.success:
             raise RuntimeError("%s seed %d: %s" % (self._service("reset"), seed, answer.message))
         self._start = answer.held_at.to_sec()
         self._rec.start(self._start)
-        resumed = rospy.ServiceProxy(self._service("resume"), Trigger)()
+        resumed = self._call("resume", Trigger)
         if not resumed.success:
             raise RuntimeError("%s: %s" % (self._service("resume"), resumed.message))
         newest, since = None, time.monotonic()
@@ -185,9 +193,8 @@ class Simulation:
         if due < self._start:
             return  # held within the first period: nothing published since time (re)started
         deadline = time.monotonic() + HOLD_TIMEOUT
-        while any(self._rec.last.get(k, (-1.0,))[0] < due for k in ("gt", "clearance", "dcx")):
+        while not self._rec.wait_last(("gt", "clearance", "dcx"), due, 0.2):
             check()
             if time.monotonic() > deadline:
                 raise RuntimeError("held at %.3f s, but the last ground_truth_batch, clearance and dcx are stamped %s"
                                    % (held, {k: self._rec.last.get(k) for k in ("gt", "clearance", "dcx")}))
-            time.sleep(0.01)
