@@ -40,7 +40,7 @@ def arguments(command):
 
 class Launch(unittest.TestCase):
     def test_one_vehicle_runs_fleet_launch_with_its_pose_and_seed(self):
-        # fleet_manager's worker pool, not sim.launch's stock manager: a seed about a quarter cheaper
+        # fleet_manager's worker pool, not sim.launch's stock manager: a seed about a fifth cheaper
         s = schema.parse(FILE.replace(", {robot_id: 4, x: 0, y: 12}", ""), "two.yaml")
         with tempfile.TemporaryDirectory() as logs:
             command, clock = sim_command(s, 7, 0.0, ["/guidance"], logs)

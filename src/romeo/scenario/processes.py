@@ -44,7 +44,7 @@ def sim_command(scenario, seed, real_time_factor, participants, directory=None):
         common.append("actors_states_rate:=%g" % scenario.actor_states_rate)
     # One vehicle too: fleet_manager runs its nodelets on romeo's worker pool, where sim.launch's stock
     # nodelet manager hands every callback from its dispatch thread to a worker; the same streams bit for
-    # bit, a seed about a quarter cheaper (docs/performance.md#scenarios-seeds-through-reset).
+    # bit, a seed about a fifth cheaper (docs/performance.md#scenarios-seeds-through-reset).
     fleet = {"vehicles": [{"id": v.robot_id, "x": v.x, "y": v.y, "orientation": v.orientation_deg}
                           for v in scenario.vehicles]}
     if directory is None:
