@@ -10,6 +10,7 @@ import unittest
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
 from romeo.scenario import criteria, schema
 from romeo.scenario.recorder import Recorder
+from romeo.scenario.track import truth_gap
 from romeo.scenario.track import Track
 
 SCENARIO = """\
@@ -184,6 +185,19 @@ class Recording(unittest.TestCase):
             self.assertEqual(rec.ended.is_set(), stop)
             tr = rec.finish()
             self.assertEqual((tr.end_reason, tr.end, len(tr.gt)), ("collision", 2.5, 251) if stop else ("stopped", 3.0, 301))
+
+    def test_a_gap_in_the_ground_truth_is_found(self):
+        rec = Recorder(scenario(), stop_at_collision=True)
+        self.seed(rec, 0, 1.0)
+        self.feed(rec, 1.01, 2.0)
+        self.assertIsNone(truth_gap(rec.finish(), 0.01))
+        self.seed(rec, 1, 1.0)
+        self.feed(rec, 57.31, 2.0)  # a subscriber connected 56 s of simulated time late
+        self.assertEqual([round(t, 6) for t in truth_gap(rec.finish(), 0.01)], [0.0, 56.31])
+        self.seed(rec, 2, 1.0)
+        self.feed(rec, 1.01, 1.0)
+        self.feed(rec, 2.07, 1.0, seq=200)  # a batch lost on the way: 2.02 .. 2.06
+        self.assertEqual([round(t, 6) for t in truth_gap(rec.finish(), 0.01)], [1.01, 1.07])
 
     def test_batches_numbered_by_their_first_sample(self):
         # ground_truth_batch (ros_io): a batch's header.seq goes with its first sample, the others have none

@@ -89,7 +89,6 @@ class SutNodes:
             self._p.communicate()
 
 
-
 class Processes:
     """The started processes, stopped in reverse order by stop() (also when the run fails)."""
 

@@ -11,6 +11,7 @@ from nav_msgs.msg import Path
 from std_srvs.srv import Empty, Trigger
 
 from romeo.msg import ActorStates, Clearance, Collision, DcxState, DriveCommand, TruthBatch
+from romeo.scenario.track import truth_gap
 from romeo.srv import StepSimulation
 
 HOLD_TIMEOUT = 30.0  # s of wall time for the last messages before a hold to arrive, and for a hold to begin
@@ -57,6 +58,7 @@ class Simulation:
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
         # s between clearance and dcx messages (config/vehicle.yaml's control_period; a fleet's default too)
         self._period = rospy.get_param(ns + "/motion/control_period", 0.05)
+        self._step = rospy.get_param(ns + "/motion/step_period", 0.01)  # s between ground truth samples
         self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
 
     def _gt(self, m):
@@ -182,7 +184,12 @@ class Simulation:
                                    "simulator's log names who holds it" % (seed, progress_timeout, newest))
         held = self._hold(check)
         self._settle(held, check)
-        return self._rec.finish()
+        track = self._rec.finish()
+        gap = truth_gap(track, self._step)
+        if gap:
+            raise RuntimeError("seed %d: no ground truth from t=%.2f to %.2f s (messages lost on the way, or a "
+                               "subscriber connected late): no verdict on part of a run" % (seed, gap[0], gap[1]))
+        return track
 
     def _settle(self, held, check):
         """Waits until ground_truth_batch, clearance and dcx, published every control period, have their last

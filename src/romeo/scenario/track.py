@@ -13,3 +13,15 @@ class Track:
         self.gt, self.clearance, self.collisions, self.cmd, self.dcx = [], [], [], [], []
         self.actors = {}
         self.end, self.end_reason = None, None
+
+
+def truth_gap(track, step):
+    """The first stretch of the run without ground truth: (a, b), the times (s) of two samples (a = 0, the
+    seed's start, for the first) further apart than one step of `step` s, or None. A gap means messages lost on
+    the way, or a subscriber connected late: the criteria would judge part of the run as if it were all."""
+    before = 0.0
+    for row in track.gt:
+        if row[0] - before > 1.5 * step:
+            return before, row[0]
+        before = row[0]
+    return None
