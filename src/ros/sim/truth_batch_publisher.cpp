@@ -46,8 +46,18 @@ void TruthBatchPublisher::publish()
 {
   if (batch_->stamps.empty())
     return;
+  if (pub_.getNumSubscribers() == 0)
+  {
+    // Nobody listens (every vehicle of a fleet, mostly): its number is used up all the same, and the
+    // batch is emptied in place rather than a new one allocated every control period.
+    pub_.skip();
+    for (auto* v : { &batch_->x, &batch_->y, &batch_->yaw, &batch_->speed, &batch_->yaw_rate })
+      v->clear();
+    batch_->stamps.clear();
+    return;
+  }
   batch_->header.stamp = batch_->stamps.back();
-  pub_.publish(batch_);  // numbered whether or not anyone listens; handed on, so the next batch is new
+  pub_.publish(batch_);  // handed on (zero copy in the manager), so the next batch is a new one
   batch_ = fresh();
 }
 
