@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <nav_msgs/Odometry.h>
@@ -31,19 +34,28 @@ inline void spinFor(double seconds)
   waitFor([] { return false; }, seconds);
 }
 
+/// Number of nodes the master lists for each topic in getSystemState's list `which` (0 publishers,
+/// 1 subscribers); empty if the master cannot be asked.
+inline std::map<std::string, std::size_t> masterNodeCounts(int which)
+{
+  std::map<std::string, std::size_t> counts;
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", request, response, payload, false))
+    return counts;
+  XmlRpc::XmlRpcValue& list = payload[which];
+  for (int i = 0; i < list.size(); ++i)
+    counts[static_cast<std::string>(list[i][0])] = static_cast<std::size_t>(list[i][1].size());
+  return counts;
+}
+
 /// Number of nodes the master lists for a topic in getSystemState's list `which` (0 publishers,
 /// 1 subscribers); 0 if the master cannot be asked.
 inline std::size_t masterNodeCount(const std::string& topic, int which)
 {
-  XmlRpc::XmlRpcValue request, response, payload;
-  request[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", request, response, payload, false))
-    return 0;
-  XmlRpc::XmlRpcValue& list = payload[which];
-  for (int i = 0; i < list.size(); ++i)
-    if (static_cast<std::string>(list[i][0]) == topic)
-      return static_cast<std::size_t>(list[i][1].size());
-  return 0;
+  const auto counts = masterNodeCounts(which);
+  const auto it = counts.find(topic);
+  return it == counts.end() ? 0 : it->second;
 }
 
 /// Number of publishers the master lists for a topic (0 if the master cannot be asked).
@@ -76,7 +88,13 @@ public:
   }
   const std::vector<typename Msg::ConstPtr>& msgs() const { return msgs_; }
   bool empty() const { return msgs_.empty(); }
-  const Msg& last() const { return *msgs_.back(); }
+  /// The last message; throws (a test failure that names the topic, not undefined behaviour) when none came.
+  const Msg& last() const
+  {
+    if (msgs_.empty())
+      throw std::logic_error("no message recorded on " + sub_.getTopic());
+    return *msgs_.back();
+  }
   void clear() { msgs_.clear(); }
   /// Publishers this recorder is connected to.
   std::uint32_t publishers() const { return sub_.getNumPublishers(); }

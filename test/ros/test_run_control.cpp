@@ -5,6 +5,7 @@
 // from the release (a held clock does not catch up the wall time it was held for).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -68,6 +69,20 @@ public:
     }
   }
   const std::map<std::string, std::size_t>& counts() const { return counts_; }
+  /// The topics whose subscriber is linked to fewer publishers than the master lists ("" when none): a
+  /// latched message (/tf_static) comes when its link does, and a late link would look like a publish.
+  std::string unlinked() const
+  {
+    const auto publishers = romeo_test::masterNodeCounts(0);
+    std::string s;
+    for (const auto& sub : subs_)
+    {
+      const auto it = publishers.find(sub.getTopic());
+      if (it != publishers.end() && sub.getNumPublishers() < it->second)
+        s += " " + sub.getTopic();
+    }
+    return s;
+  }
   /// Wall s since the last message on any topic.
   double quietFor() const { return (ros::WallTime::now() - last_).toSec(); }
   std::size_t size() const { return subs_.size(); }
@@ -172,9 +187,16 @@ TEST_F(RunControlTest, PauseHoldsEveryStreamStepAdvancesExactlyResumeRunsOn)
         return false;
     return true;
   }, 60.0));
+  // Flat out, a hold comes a fraction of a wall second after time starts: a link that takes longer (the
+  // subscriber asks the publisher for it over XML-RPC) would leave this node without the topic's messages
+  // or bring a latched one while held. The checks start once every link is up and has brought messages.
+  ASSERT_TRUE(waitFor([&] { return !scan_->empty() && !fix_->empty() && !gyro_->empty(); }, 60.0))
+      << "scan " << scan_->msgs().size() << ", gps/fix " << fix_->msgs().size() << ", gyro " << gyro_->msgs().size();
   AllTopics all(nh_);
   ASSERT_GT(all.size(), 10u);
-  ASSERT_TRUE(waitFor([&] { return truth_[0]->last().header.stamp.toSec() > 4.0; }, 30.0));
+  ASSERT_TRUE(waitFor([&] { return all.unlinked().empty(); }, 30.0)) << "not linked to every publisher of:" << all.unlinked();
+  const double linked = truth_[0]->last().header.stamp.toSec();
+  ASSERT_TRUE(waitFor([&] { return truth_[0]->last().header.stamp.toSec() > std::max(4.0, linked + 1.0); }, 30.0));
 
   // Pause: answers where it holds; step 0 answers the same time exactly.
   std_srvs::Trigger pause;
