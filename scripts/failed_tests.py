@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Names the failed tests of a results tree (catkin's test_results) in a few lines each, so the end of a
-CI log, often all that is kept of it, says what failed. Usage: failed_tests.py RESULTS_DIR [MAX_LINES]."""
+CI log, often all that is kept of it, says what failed. Usage: failed_tests.py RESULTS_DIR [MAX_LINES [ROS_LOG_DIR]]. With ROS_LOG_DIR, also the
+processes that died there (a test node that crashes leaves no results: "did not generate test results")."""
 import glob
 import os
+import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -31,6 +33,18 @@ def failures(results):
             yield name, '(suite)', ['%d failures or errors counted, %d shown above' % (counted, named)]
 
 
+def deaths(log_dir):
+    """roslaunch's "process has died" lines of the rostest logs under log_dir, with their exit codes."""
+    died = re.compile(r'\[([^\]]+)\] process has died \[pid \d+, exit code (-?\d+)')
+    for path in sorted(glob.glob(os.path.join(log_dir, '**', 'rostest-*.log'), recursive=True)):
+        with open(path, errors='replace') as f:
+            for line in f:
+                m = died.search(line)
+                if m:
+                    code = int(m.group(2))
+                    yield os.path.relpath(path, log_dir), m.group(1), code
+
+
 def main():
     results = sys.argv[1]
     per_test = int(sys.argv[2]) if len(sys.argv) > 2 else 12
@@ -43,6 +57,13 @@ def main():
             print('    ... (%d more lines)' % (len(lines) - per_test))
     if not found:
         print('no failed test case in %s' % results)
+    if len(sys.argv) > 3:
+        died = list(deaths(sys.argv[3]))
+        for log, process, code in died[:20]:
+            signal = ' (signal %d%s)' % (-code, ', a crash' if -code in (6, 11) else '') if code < 0 else ''
+            print('DIED %s: %s exit code %d%s' % (log, process, code, signal))
+        if len(died) > 20:
+            print('... (%d more processes died)' % (len(died) - 20))
 
 
 if __name__ == '__main__':
