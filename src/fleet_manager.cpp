@@ -180,7 +180,15 @@ int main(int argc, char** argv)
     if (!wanted(options, e))
       continue;
     auto t0 = std::chrono::steady_clock::now();
-    romeo::writeVehicleParams(e, options, defaults, robot_description);
+    try
+    {
+      romeo::writeVehicleParams(e, options, defaults, robot_description);
+    }
+    catch (const std::exception& ex)
+    {
+      ROS_FATAL("fleet_manager: vehicle %d not started: %s", e.vehicle.id, ex.what());
+      return 1;
+    }
     startup["parameters"] += since(t0);
     const std::string ns = "/romeo" + std::to_string(e.vehicle.id);
     for (const auto& n : romeo::vehicleNodelets())

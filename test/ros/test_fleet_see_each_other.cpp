@@ -1,6 +1,7 @@
 // Over ROS: a 3-vehicle fleet in one manager (fleet_see_each_other.test) or split over two managers in one
 // lockstep (fleet_see_each_other_split.test: 12 in the other manager); robots 11 and 12 face each other,
-// and each one's laser sees the other's body (the URDF box) at the right distance.
+// and each one's laser sees the other's body (the URDF box) at the right distance. A guidance node's
+// parameters set beside the fleet in a vehicle's namespace stay there.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,28 @@ TEST(Fleet, FacingVehiclesSeeEachOther)
   EXPECT_LT(centreBeamMean(a), 20.0 - (-5.0 + kLaserX) - 1.0);
   EXPECT_EQ(a.last().header.frame_id, "romeo11/laser_link");
   EXPECT_EQ(truth_b.last().child_frame_id, "romeo12/base_link");
+}
+TEST(Fleet, ParametersBesideTheFleetStay)
+{
+  ros::NodeHandle nh;
+  Recorder<sensor_msgs::LaserScan> a(nh, "/romeo11/scan"), b(nh, "/romeo12/scan");
+  // A scan: the vehicle's nodelets run, so its manager wrote its parameters before it loaded them.
+  ASSERT_TRUE(waitFor([&] { return !a.empty() && !b.empty(); }, 60.0));
+  for (const std::string ns : { "/romeo11", "/romeo12" })
+  {
+    bool stop = true;
+    EXPECT_TRUE(ros::param::get(ns + "/guidance/safety_stop", stop)) << ns << ": the guidance's parameter is gone";
+    EXPECT_FALSE(stop) << ns;
+  }
+  // ... and the fleet's own are there (facing.yaml): the write happened.
+  double y = 0.0, orientation = 0.0;
+  EXPECT_TRUE(ros::param::get("/romeo11/motion/y", y));
+  EXPECT_EQ(y, -5.0);
+  EXPECT_TRUE(ros::param::get("/romeo12/motion/orientation_deg", orientation));
+  EXPECT_EQ(orientation, 180.0);
+  std::string prefix;
+  EXPECT_TRUE(ros::param::get("/romeo12/frame_prefix", prefix));
+  EXPECT_EQ(prefix, "romeo12");
 }
 }  // namespace
 

@@ -10,6 +10,7 @@ import signal
 import sys
 import time
 
+import rosgraph
 import rospkg
 
 from romeo.scenario import criteria, jobs, junit, outcome, report, schema, world_plan
@@ -135,21 +136,24 @@ def run(args):
     procs = Processes(args.logs or os.path.join(report_dir, "logs"))
     results, seconds, outcomes, error, nodes = {}, {}, {}, None, None
     try:
-        # roslaunch --nodes (most of a second) runs while the master starts.
+        # What starts takes seconds of wall time each: roslaunch --nodes runs while the master starts, and the
+        # system under test starts beside the simulator (its participants join once the clock serves
+        # /lockstep/join; time starts only when they have, at sim.start()). fleet_manager writes only its
+        # nodelets' parameters, so those the system under test's launch sets in the vehicle's namespace stay.
         nodes = SutNodes(scenario) if args.participants is None else None
         procs.ensure_master()
         participants = nodes.get() if nodes else _participants(args.participants)
         command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants, procs.log_dir)
+        # fleet.launch sets it too, but the system under test may read it first: its nodes then keep ROS time
+        # from /clock from their start
+        rosgraph.Master("/scenario_runner").setParam("/use_sim_time", True)
         procs.start("simulator", command)
+        procs.start("system_under_test", sut_command(scenario))
         stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
         recorder = Recorder(scenario, stop_at_collision)
         sim = Simulation(scenario, clock, recorder)
         procs.wait(sim.ready, READY_TIMEOUT, "simulator services under %s" % clock)
         sim.publish_path()
-        # Only now: fleet_manager writes each vehicle's namespace whole as it starts (fleet_spawner.cpp), which
-        # would drop the parameters the system under test's launch set there before (a path_follower in
-        # romeo1 then ran with its defaults: the safety stop on in pedestrian_crossing_no_stop).
-        procs.start("system_under_test", sut_command(scenario))
         sim.start()
         print("scenario %s: %d seeds, %s, participants %s" % (scenario.name, len(scenario.seeds),
               "flat out" if args.real_time_factor == 0 else "real-time factor %g" % args.real_time_factor,

@@ -1,8 +1,12 @@
 #include "romeo/ros/common/params.h"
 
 #include <cmath>
+#include <stdexcept>
 
+#include <ros/master.h>
 #include <ros/param.h>
+#include <ros/xmlrpc_manager.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include "romeo/core/common/config_check.h"
 
@@ -259,6 +263,44 @@ RobotFrames RobotFrames::read(const ros::NodeHandle& private_nh)
   requireFrameName("odom_frame", frames.odom);
   requireFrameName("base_frame", frames.base);
   return frames;
+}
+
+void setParams(const std::string& ns, XmlRpc::XmlRpcValue tree)
+{
+  using XmlRpc::XmlRpcValue;
+  XmlRpcValue calls;
+  calls.setSize(0);
+  std::vector<std::string> names;
+  for (auto& kv : tree)
+  {
+    XmlRpcValue call;
+    call["methodName"] = "setParam";
+    call["params"][0] = ros::this_node::getName();
+    call["params"][1] = ns + "/" + kv.first;
+    call["params"][2] = kv.second;
+    calls[static_cast<int>(names.size())] = call;
+    names.push_back(ns + "/" + kv.first);
+  }
+  if (names.empty())
+    return;
+  XmlRpcValue request, response;
+  request[0] = calls;  // one argument, the list of calls
+  XmlRpc::XmlRpcClient* c =
+      ros::XMLRPCManager::instance()->getXMLRPCClient(ros::master::getHost(), ros::master::getPort(), "/");
+  const bool sent = c->execute("system.multicall", request, response) && !c->isFault();
+  ros::XMLRPCManager::instance()->releaseXMLRPCClient(c);
+  if (!sent || response.getType() != XmlRpcValue::TypeArray || response.size() != static_cast<int>(names.size()))
+    throw std::runtime_error("could not set the parameters under " + ns + " on the master at " +
+                             ros::master::getURI() + " (system.multicall failed)");
+  for (int i = 0; i < response.size(); ++i)
+  {
+    // Each answer is [[code, status, value]], or a fault {faultCode, faultString}.
+    XmlRpcValue& r = response[i];
+    const bool ok = r.getType() == XmlRpcValue::TypeArray && r.size() == 1 && r[0].getType() == XmlRpcValue::TypeArray &&
+                    r[0].size() >= 2 && r[0][0].getType() == XmlRpcValue::TypeInt && static_cast<int>(r[0][0]) == 1;
+    if (!ok)
+      throw std::runtime_error("the master refused parameter " + names[i] + ": " + r.toXml());
+  }
 }
 
 }  // namespace romeo

@@ -126,7 +126,8 @@ FleetOptions readFleetOptions(const ros::NodeHandle& pnh)
 void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue defaults,
                         const std::string& robot_description)
 {
-  // The vehicle's whole namespace in one call (it replaces what was there: the namespace is the fleet's).
+  // The vehicle's parameters in one request: each nodelet's namespace replaced whole (nothing left of an
+  // earlier run's overrides), the rest of /romeo<id> kept (a guidance node's, set beside the fleet).
   const std::string base = ns(e.vehicle.id);
   XmlRpcValue tree;
   tree["robot_description"] = robot_description;
@@ -163,7 +164,7 @@ void writeVehicleParams(const FleetEntry& e, const FleetOptions& o, XmlRpcValue 
   for (const auto& s : sources)
     if (!tree["odometry"].hasMember(s.first))
       tree["odometry"][s.first] = tree[s.second];
-  ros::param::set(base, tree);
+  setParams(base, tree);
 }
 
 }  // namespace romeo

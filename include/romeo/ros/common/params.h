@@ -49,6 +49,13 @@ private:
   std::map<std::string, XmlRpc::XmlRpcValue> overrides_;  ///< by name relative to ns_
 };
 
+/// Writes each member of tree as the parameter `ns`/<member> (ns resolved, no trailing '/'), all in one
+/// request to the master (an XML-RPC system.multicall of one setParam per member): a member replaces what
+/// was under its own name, and the namespace's other parameters stay, e.g. those of a guidance node that
+/// lives in it, set in the same launch or one started beside. Throws std::runtime_error naming the
+/// parameter when the master refuses one, or when it cannot be asked.
+void setParams(const std::string& ns, XmlRpc::XmlRpcValue tree);
+
 /// Reads `name` from nh into value (left untouched when absent); throws ConfigError on a wrong type.
 void readParam(const ros::NodeHandle& nh, const std::string& name, double& value);
 /// An int or a double of a parameter read whole (a list or struct of the fleet file, a script): the
