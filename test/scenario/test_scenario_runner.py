@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ElementTree
 import yaml
 
 import unit_main  # noqa: F401  (puts this tree's src/ on the path)
-from romeo.scenario import jobs, outcome, report, runner, schema, world_plan
+from romeo.scenario import jobs, outcome, report, runner, schema, table, world_plan
 from romeo.scenario.criteria import Result
 from romeo.scenario.processes import sim_command, sut_command
 from romeo.scenario.track import Track
@@ -118,9 +118,17 @@ class Verdict(unittest.TestCase):
 
 class Report(unittest.TestCase):
     def test_table_has_a_row_per_seed_with_verdicts_and_worst_values(self):
-        text = report.table(None, results(True))
+        text = table.table(None, results(True))
         self.assertEqual(text.splitlines(), ["seed  reach_goal  no_collision", "0     pass 9.50   pass 0",
                                              "1     pass 9.50   FAIL 1"])
+
+    def test_the_runner_starts_without_matplotlib(self):
+        # Importing matplotlib takes some 0.4 s of every run; only a seed's picture needs it.
+        import subprocess
+        src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "src")
+        code = "import sys; sys.path.insert(0, %r); import romeo.scenario.runner; print('matplotlib' in sys.modules)" % src
+        out = subprocess.run([sys.executable, "-c", code], stdout=subprocess.PIPE, universal_newlines=True, check=True)
+        self.assertEqual(out.stdout.strip(), "False")
 
     def test_the_world_in_plan(self):
         scene = {"boxes": [{"center": [10, 0], "size": [4, 2, 3], "yaw": 1.5707963267948966,

@@ -2,7 +2,6 @@
 with the reference path, the goal, the stay_inside polygon, the actors' tracks and the collision points;
 clearance and cross-track error over time; commanded vs measured speed and curvature. Measured: the DCX's
 (what the controller reports) and the ground truth's (speed twist.linear.x, curvature yaw_rate / speed)."""
-import math
 import os
 
 import matplotlib
@@ -117,35 +116,3 @@ def write_seed(path, scenario, track, results, obstacles=()):
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     fig.savefig(path, dpi=90)
     plt.close(fig)
-
-
-def table(scenario, results_by_seed):
-    """The seed x criterion table as text: pass/FAIL and each criterion's worst value."""
-    names = [n for n in _criteria_order(results_by_seed)]
-    rows = [["seed"] + names]
-    for seed in sorted(results_by_seed):
-        by_name = {r.name: r for r in results_by_seed[seed]}
-        row = [str(seed)]
-        for n in names:
-            r = by_name.get(n)
-            row.append("-" if r is None else "%s %s" % ("pass" if r.passed else "FAIL", _value(r)))
-        rows.append(row)
-    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-    return "\n".join("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip() for r in rows)
-
-
-def _criteria_order(results_by_seed):
-    seen = []
-    for results in results_by_seed.values():
-        for r in results:
-            if r.name not in seen:
-                seen.append(r.name)
-    return seen
-
-
-def _value(r):
-    if r.worst is None:
-        return "-"
-    if r.name == "no_collision":
-        return "%d" % r.worst
-    return "inf" if math.isinf(r.worst) else "%.2f" % r.worst

@@ -13,7 +13,7 @@ import time
 import rosgraph
 import rospkg
 
-from romeo.scenario import criteria, jobs, junit, outcome, report, schema, world_plan
+from romeo.scenario import criteria, jobs, junit, outcome, schema, table, world_plan
 from romeo.scenario.processes import Processes, SutNodes, sim_command, sut_command
 from romeo.scenario.recorder import Recorder
 
@@ -169,6 +169,7 @@ def run(args):
             bad = [r.name for r in results[seed] if r.passed == (r.name in expected)]
             # A picture of every seed that failed a criterion (expected or not: the report shows where), or of all.
             if bad or args.all_reports or any(not r.passed for r in results[seed]):
+                from romeo.scenario import report  # matplotlib only when drawing (table.py)
                 report.write_seed(os.path.join(report_dir, "seed_%d.png" % seed), scenario, track, results[seed],
                                   obstacles)
             if args.outcomes:
@@ -221,10 +222,10 @@ def _run_jobs(args, scenario, expected, junit_path, report_dir):
 def _finish(scenario, results, seconds, outcomes, expected, error, junit_path, report_dir):
     """The table, table.txt, results.json and JUnit of the seeds run; the exit status."""
     if results:
-        print(report.table(scenario, results))
+        print(table.table(scenario, results))
     os.makedirs(report_dir, exist_ok=True)
     with open(os.path.join(report_dir, "table.txt"), "w") as f:
-        f.write(report.table(scenario, results) + "\n")
+        f.write(table.table(scenario, results) + "\n")
     outcome.write_all(os.path.join(report_dir, "results.json"), outcomes)
     cases = junit.cases(results, expected, seconds)
     if error:
