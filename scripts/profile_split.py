@@ -151,7 +151,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("perf_data")
     p.add_argument("--vehicle-seconds", type=float, help="vehicles x simulated seconds recorded")
-    p.add_argument("--wall", type=float, help="wall seconds recorded (for CPU % per thread role)")
+    p.add_argument("--wall", type=float, help="wall seconds recorded (for CPU %% per thread role)")
     p.add_argument("--leaves", action="store_true", help="list the leaf functions of unattributed samples")
     a = p.parse_args()
     report(a.perf_data, a.vehicle_seconds, a.wall, a.leaves)

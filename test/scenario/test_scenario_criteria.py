@@ -176,6 +176,19 @@ class Recording(unittest.TestCase):
         self.assertEqual((tr.end_reason, round(tr.end, 6), tr.seed), ("goal", 4.0, 1))
         self.assertTrue(rec.ended.is_set())
 
+    def test_the_goal_ends_a_seed_unless_asked_to_run_on(self):
+        s = scenario()
+        s.goal = schema.Goal(x=0.0, y=5.0, radius=1.0)
+        rec = Recorder(s, stop_at_collision=True, stop_at_goal=False)
+        self.seed(rec, 0, 100.0)
+        self.feed(rec, 100.0, 40.0)
+        self.assertTrue(rec.ended.is_set())  # at the time limit
+        tr = rec.finish()
+        self.assertEqual((tr.end_reason, round(tr.end, 6), len(tr.gt)), ("time_limit", 30.0, 3001))
+        r = criteria.reach_goal(tr, 10.0, s.goal)
+        self.assertTrue(r.passed)
+        self.assertAlmostEqual(r.worst, 4.0, places=6)  # the first time inside, not the end
+
     def test_a_collision_ends_a_seed_when_asked(self):
         for stop in (True, False):
             rec = Recorder(scenario(), stop_at_collision=stop)

@@ -68,6 +68,21 @@ class Launch(unittest.TestCase):
         self.assertEqual(args["actors_states_rate"], "0")
         self.assertEqual(set(args) - declared("fleet.launch"), set())
 
+    def test_jobs_that_share_the_cores_out_run_managers_of_one_worker(self):
+        self.assertEqual([jobs.manager_threads(j, c) for j, c in ((1, 2), (2, 2), (3, 2), (2, 4), (2, 8), (1, 1))],
+                         [2, 1, 1, 2, 2, 1])
+        s = schema.parse(FILE, "two.yaml")
+        command, _ = sim_command(s, 0, 0.0, [])
+        self.assertNotIn("threads", arguments(command))  # fleet.launch's default
+        os.remove(arguments(command)["fleet"])
+        command, _ = sim_command(s, 0, 0.0, [], threads=1)
+        args = arguments(command)
+        os.remove(args["fleet"])
+        self.assertEqual(args["threads"], "1")
+        self.assertEqual(set(args) - declared("fleet.launch"), set())
+        parsed = runner.parse_args(["run", "f.yaml", "--seed-list", "0", "--manager-threads", "1"])
+        self.assertEqual(parsed.manager_threads, 1)
+
     def test_several_vehicles_run_fleet_launch_with_a_fleet_file(self):
         s = schema.parse(FILE, "two.yaml")
         command, clock = sim_command(s, 0, 10.0, [])
@@ -121,6 +136,29 @@ class Report(unittest.TestCase):
         text = table.table(None, results(True))
         self.assertEqual(text.splitlines(), ["seed  reach_goal  no_collision", "0     pass 9.50   pass 0",
                                              "1     pass 9.50   FAIL 1"])
+
+    def test_a_failing_seed_run_lean_is_run_again_in_full_for_its_picture(self):
+        class Sim:  # what _replayed asks of ros_io.Simulation
+            def __init__(self, again):
+                self.again, self.feeds, self.runs = again, [], []
+
+            def full_feed(self):
+                self.feeds.append(True)
+
+            def run_seed(self, seed, timeout, check):
+                self.runs.append((seed, self.feeds[-1] if self.feeds else False))
+                return self.again
+        lean = Track(3)
+        lean.gt = [(0.0, 1.0, 2.0, 0.5, 1.0, 0.0)]
+        full = Track(3)
+        full.gt, full.cmd, full.dcx = list(lean.gt), [(0.0, 1.0, 0.0)], [(0.0, 0.9, 0.0)]
+        sim = Sim(full)
+        self.assertIs(runner._replayed(sim, 3, lean, lambda: None), full)
+        self.assertEqual(sim.runs, [(3, True)])  # the same seed, with the picture's topics
+        other = Track(3)
+        other.gt = [(0.0, 1.0, 2.0, 0.5, 1.0, 1e-12)]  # not the same run
+        with self.assertRaisesRegex(RuntimeError, "seed 3 did not replay"):
+            runner._replayed(Sim(other), 3, lean, lambda: None)
 
     def test_the_runner_starts_without_matplotlib(self):
         # Importing matplotlib takes some 0.4 s of every run; only a seed's picture needs it.
@@ -183,6 +221,11 @@ class Jobs(unittest.TestCase):
         self.assertIn("--all-reports", cmd)
         self.assertEqual(cmd[cmd.index("--expect") + 1], "no_collision")
         self.assertEqual(cmd[cmd.index("--report") + 1], "/r")
+        self.assertNotIn("--run-on-after-goal", cmd)
+        args = runner.parse_args(["run", "f.yaml", "--jobs", "2", "--run-on-after-goal", "--run-on-after-collision"])
+        cmd = jobs.worker_command("/a/f.yaml", [0], "/r/o.jsonl", "/r/logs", runner._passthrough(args, "/r"))
+        self.assertIn("--run-on-after-goal", cmd)
+        self.assertIn("--run-on-after-collision", cmd)
 
     def test_an_outcome_goes_through_its_json_line_unchanged(self):
         tr = Track(7)

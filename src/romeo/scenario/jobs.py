@@ -29,6 +29,13 @@ def free_port():
         return s.getsockname()[1]
 
 
+def manager_threads(jobs, cores):
+    """The worker threads of each job's nodelet manager: fleet.launch's two, fewer when the jobs would share the
+    cores out (two jobs on two cores: one each). Each job is one closed loop that waits on its guidance most of
+    the time; with the cores all taken, a second worker only adds thread switches (docs/performance.md)."""
+    return max(1, min(2, cores // max(1, jobs)))
+
+
 def worker_command(file, seeds, outcomes, logs, passthrough):
     return [sys.executable, "-c", "import sys; from romeo.scenario.runner import main; sys.exit(main(sys.argv))",
             "run", file, "--seed-list", ",".join(str(s) for s in seeds), "--outcomes", outcomes,

@@ -8,12 +8,11 @@ from romeo.scenario.criteria import Result
 
 
 def track_digest(track):
-    """SHA-1 of the track's recorded rows (ground truth, clearance, collisions, cmd, dcx, actors) as repr()
-    gives their floats: equal digests, bit-identical tracks."""
+    """SHA-1 of the track's ground truth and collisions as repr() gives their floats: equal digests, bit-identical
+    runs. What every seed records (the runner records cmd, dcx and the actors only for a picture, ros_io)."""
     h = hashlib.sha1()
-    for rows in (track.gt, track.clearance, track.collisions, track.cmd, track.dcx):
+    for rows in (track.gt, track.collisions):
         h.update(repr(rows).encode())
-    h.update(repr(sorted(track.actors.items())).encode())
     return h.hexdigest()
 
 

@@ -32,9 +32,10 @@ def stop_group(p, wait):
     stop_groups([p], wait)
 
 
-def sim_command(scenario, seed, real_time_factor, participants, directory=None):
+def sim_command(scenario, seed, real_time_factor, participants, directory=None, threads=None):
     """The roslaunch command line of the simulator, and the namespace of its clock's services. The fleet file
-    it launches is written to directory/fleet.yaml (the run's logs, kept with them), or to a temporary file."""
+    it launches is written to directory/fleet.yaml (the run's logs, kept with them), or to a temporary file.
+    threads: the manager's worker threads (None: fleet.launch's default)."""
     # /clock every control period, not every step: every node of the graph that keeps ROS time hears it (the
     # guidance, sim_clock's loader), and the lockstep does not need it (docs/performance.md).
     common = ["use_sim_time:=true", "real_time_factor:=%g" % real_time_factor, "autostart:=false", "clock_period:=0.05",
@@ -42,6 +43,8 @@ def sim_command(scenario, seed, real_time_factor, participants, directory=None):
               "participants:=%s" % yaml.safe_dump(participants, default_flow_style=True).strip()]
     if scenario.actors != "none":
         common.append("actors_states_rate:=%g" % scenario.actor_states_rate)
+    if threads is not None:
+        common.append("threads:=%d" % threads)
     # One vehicle too: fleet_manager runs its nodelets on romeo's worker pool, where sim.launch's stock
     # nodelet manager hands every callback from its dispatch thread to a worker; the same streams bit for
     # bit, a seed about a fifth cheaper (docs/performance.md#scenarios-seeds-through-reset).

@@ -24,8 +24,10 @@ class Recorder:
     """begin(seed), start(t0) once the reset said its start time, feed it, finish() -> Track. Stamps in: s of
     simulated time; seq: header.seq (None: not numbered)."""
 
-    def __init__(self, scenario, stop_at_collision):
-        self._scenario, self._stop_at_collision = scenario, stop_at_collision
+    def __init__(self, scenario, stop_at_collision, stop_at_goal=True):
+        """stop_at_goal False: the goal does not end a seed (it runs to its time limit, or a collision that ends
+        it); reach_goal still takes the first time base_link is inside."""
+        self._scenario, self._stop_at_collision, self._stop_at_goal = scenario, stop_at_collision, stop_at_goal
         self._lock = threading.Lock()
         self._arrived = threading.Condition(self._lock)  # notified by every message (wait_last)
         self._track, self._start = None, None
@@ -88,7 +90,7 @@ class Recorder:
             self.newest = stamp
             self._rows.setdefault("gt", []).append((stamp, x, y, yaw, speed, yaw_rate))
             goal = self._scenario.goal
-            if goal is not None and in_goal(goal, x, y):
+            if self._stop_at_goal and goal is not None and in_goal(goal, x, y):
                 self._end(stamp, "goal")
             elif self._start is not None and stamp - self._start >= self._scenario.time_limit - 1e-9:
                 self._end(stamp, "time_limit")

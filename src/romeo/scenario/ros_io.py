@@ -36,23 +36,24 @@ def _reset_type():
 class Simulation:
     """The vehicle under test (the scenario's first) and the clock whose services are under `clock`."""
 
-    def __init__(self, scenario, clock, recorder):
-        rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
+    def __init__(self, scenario, clock, recorder, full=False):
+        """full: every topic a seed's picture shows from the first seed on (--all-reports); otherwise only what
+        the criteria read, until full_feed()."""
+        import rospy.core
+        if not rospy.core.is_initialized():
+            rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
         self._scenario, self._clock, self._rec = scenario, clock, recorder
         ns = "/" + scenario.vehicles[0].ns
         self._ns = ns
         # Every step's truth, one message per control period (ground_truth_batch) rather than one per step:
         # the same samples for a fifth of the messages (docs/performance.md#scenarios-seeds-through-reset).
         self._subs = [subscribe(ns + "/ground_truth_batch", TruthBatch, self._gt, queue_size=1000),
-                      subscribe(ns + "/cmd", DriveCommand, lambda m: recorder.command(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
-                      subscribe(ns + "/dcx", DcxState, lambda m: recorder.dcx(
-                          m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
-                      subscribe(ns + "/clearance", Clearance, lambda m: recorder.clearance(
-                          m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000),
                       subscribe(ns + "/collision", Collision, self._collision, queue_size=100)]
-        if scenario.actors != "none":
-            self._subs.append(subscribe("/actors/states", ActorStates, self._actors, queue_size=1000))
+        if "min_clearance" in scenario.criteria:
+            self._subs.append(self._clearance_sub())
+        self._picture_subs = []  # what only a picture shows: full_feed()
+        self._connected = False  # every subscriber linked to its publishers (_connect)
+        self._new_topics = set()  # subscribed since the last seed (full_feed)
         self._ran = False  # a seed has run
         self._proxies = {}  # the clock's services, by name (_call)
         self._start = rospy.get_param(clock + "/start_time", 1.0)  # s, the clock's tick 0 (SimClock's default)
@@ -60,6 +61,38 @@ class Simulation:
         self._period = rospy.get_param(ns + "/motion/control_period", 0.05)
         self._step = rospy.get_param(ns + "/motion/step_period", 0.01)  # s between ground truth samples
         self._path_pub = rospy.Publisher(ns + "/reference_path", Path, queue_size=1, latch=True)
+        if full:
+            self.full_feed()
+
+    def _clearance_sub(self):
+        rec = self._rec
+        return subscribe(self._ns + "/clearance", Clearance, lambda m: rec.clearance(
+            m.header.stamp.to_sec(), m.distance, m.header.seq), queue_size=1000)
+
+    def full_feed(self):
+        """From the next seed on, also record cmd, dcx, clearance and /actors/states, which a seed's picture
+        shows and no criterion reads (some five messages every control period for the runner's rospy,
+        docs/performance.md). Call between seeds; the next waits until the new subscribers are linked."""
+        if self._picture_subs:
+            return
+        ns, rec, before = self._ns, self._rec, set(self._fed())
+        subs = [subscribe(ns + "/cmd", DriveCommand, lambda m: rec.command(
+                    m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000),
+                subscribe(ns + "/dcx", DcxState, lambda m: rec.dcx(
+                    m.header.stamp.to_sec(), m.speed, m.curvature, m.header.seq), queue_size=1000)]
+        if "min_clearance" not in self._scenario.criteria:
+            subs.append(self._clearance_sub())
+        if self._scenario.actors != "none":
+            subs.append(subscribe("/actors/states", ActorStates, self._actors, queue_size=1000))
+        self._picture_subs = subs
+        self._connected = False
+        self._new_topics = set(self._fed()) - before  # nothing of them came before the hold: _settle skips them
+
+    def _fed(self):
+        """The recorder's names of the per-period topics subscribed now (_settle waits for them)."""
+        names = {"/ground_truth_batch": "gt", "/clearance": "clearance", "/dcx": "dcx"}
+        return tuple(names[s.resolved_name[len(self._ns):]] for s in self._subs + self._picture_subs
+                     if s.resolved_name[len(self._ns):] in names)
 
     def _gt(self, m):
         for i, stamp in enumerate(m.stamps):  # the batch's number goes with its first sample
@@ -147,7 +180,7 @@ class Simulation:
         deadline = time.monotonic() + HOLD_TIMEOUT
         while True:
             published = {topic for topic, _ in master.getSystemState()[0]}
-            missing = [sub.resolved_name for sub in self._subs if sub.get_num_connections() == 0 and
+            missing = [sub.resolved_name for sub in self._subs + self._picture_subs if sub.get_num_connections() == 0 and
                        (sub.resolved_name in published or sub.resolved_name != self._ns + "/cmd")]
             if not missing:
                 return
@@ -160,9 +193,11 @@ class Simulation:
     def run_seed(self, seed, progress_timeout, check):
         """Resets to `seed`, runs until the recorder says the seed ended, holds; the seed's Track."""
         held = self._hold(check, HOLD_TIMEOUT if self._ran else START_TIMEOUT)
-        if not self._ran:
+        if not self._connected:
             self._connect(check)  # held: nothing of the seed is published before the reset below
-        self._settle(held, check)  # nothing of the time before is still on its way
+            self._connected = True
+        self._settle(held, check, skip=self._new_topics)  # nothing of the time before is still on its way
+        self._new_topics = set()
         # before the reset: what it publishes is the seed's
         self._rec.begin(seed, fresh=not self._ran and abs(held - self._start) <= TOLERANCE)
         self._ran = True
@@ -191,17 +226,19 @@ class Simulation:
                                "subscriber connected late): no verdict on part of a run" % (seed, gap[0], gap[1]))
         return track
 
-    def _settle(self, held, check):
-        """Waits until ground_truth_batch, clearance and dcx, published every control period, have their last
-        message at or before `held` in: what was published before the hold is then recorded (the steps after
+    def _settle(self, held, check, skip=()):
+        """Waits until the topics it records that are published every control period (ground_truth_batch, and
+        clearance and dcx when recorded; not those in skip, subscribed while held) have their last message at
+        or before `held` in: what was published before the hold is then recorded (the steps after
         the last period's batch are not published before a reset, nor needed: a seed ends at a sample that
         came in)."""
         due = held - self._period + TOLERANCE
         if due < self._start:
             return  # held within the first period: nothing published since time (re)started
         deadline = time.monotonic() + HOLD_TIMEOUT
-        while not self._rec.wait_last(("gt", "clearance", "dcx"), due, 0.2):
+        fed = tuple(t for t in self._fed() if t not in skip)
+        while not self._rec.wait_last(fed, due, 0.2):
             check()
             if time.monotonic() > deadline:
-                raise RuntimeError("held at %.3f s, but the last ground_truth_batch, clearance and dcx are stamped %s"
-                                   % (held, {k: self._rec.last.get(k) for k in ("gt", "clearance", "dcx")}))
+                raise RuntimeError("held at %.3f s, but the last %s are stamped %s"
+                                   % (held, ", ".join(fed), {k: self._rec.last.get(k) for k in fed}))

@@ -19,6 +19,7 @@ from romeo.scenario.recorder import Recorder
 
 READY_TIMEOUT = 120.0  # s of wall time for the simulator's services and the participants' joins
 PROGRESS_TIMEOUT = 60.0  # s of wall time without a new ground_truth before a seed is given up
+ROSOUT_WAIT = 10.0  # s of wall time for the roscore's rosout to register (_quiet_clock)
 
 
 def parse_args(argv):
@@ -40,10 +41,13 @@ def parse_args(argv):
                      "(default: the nodes of the system under test's launch file; [] for none)")
     run.add_argument("--run-on-after-collision", action="store_true",
                      help="with no_collision, run a seed on after a collision (default: it ends there)")
+    run.add_argument("--run-on-after-goal", action="store_true",
+                     help="run a seed on after it reaches the goal, to its time limit (default: it ends there)")
     # A job of --jobs (jobs.py): its seeds, where its outcomes and its processes' logs go.
     run.add_argument("--seed-list", help=argparse.SUPPRESS)
     run.add_argument("--outcomes", help=argparse.SUPPRESS)
     run.add_argument("--logs", help=argparse.SUPPRESS)
+    run.add_argument("--manager-threads", type=_count, help=argparse.SUPPRESS)
     sub.add_parser("check", help="validate scenario files").add_argument("files", nargs="+")
     return ap.parse_args(argv)
 
@@ -116,7 +120,29 @@ def _passthrough(args, report_dir):
         out += ["--expect", args.expect]
     if args.participants is not None:
         out += ["--participants", args.participants]
-    return out + ["--all-reports"] * args.all_reports + ["--run-on-after-collision"] * args.run_on_after_collision
+    return (out + ["--all-reports"] * args.all_reports + ["--run-on-after-collision"] * args.run_on_after_collision +
+            ["--run-on-after-goal"] * args.run_on_after_goal)
+
+
+def _quiet_clock(procs):
+    """The roscore just started by the runner: its rosout, and the runner's rospy, keep wall time. Both start
+    before /use_sim_time is set (ROS reads it once, at a node's start), so neither hears /clock, a message
+    every control period to each that neither needs: rosout stamps nothing, the runner times on its own
+    clock (docs/performance.md#scenarios-seeds-through-reset)."""
+    import rospy
+    master = rosgraph.Master("/scenario_runner")
+
+    def rosout_up():
+        try:
+            master.lookupNode("/rosout")
+            return True
+        except (rosgraph.MasterError, OSError):
+            return False
+    try:
+        procs.wait(rosout_up, ROSOUT_WAIT, "rosout")
+    except RuntimeError:
+        pass  # a roscore without rosout, or a slow one: it then hears /clock, which costs only time
+    rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
 
 
 def run(args):
@@ -141,17 +167,19 @@ def run(args):
         # /lockstep/join; time starts only when they have, at sim.start()). fleet_manager writes only its
         # nodelets' parameters, so those the system under test's launch sets in the vehicle's namespace stay.
         nodes = SutNodes(scenario) if args.participants is None else None
-        procs.ensure_master()
+        if procs.ensure_master():
+            _quiet_clock(procs)
         participants = nodes.get() if nodes else _participants(args.participants)
-        command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants, procs.log_dir)
+        command, clock = sim_command(scenario, scenario.seeds[0], args.real_time_factor, participants, procs.log_dir,
+                                     args.manager_threads)
         # fleet.launch sets it too, but the system under test may read it first: its nodes then keep ROS time
         # from /clock from their start
         rosgraph.Master("/scenario_runner").setParam("/use_sim_time", True)
         procs.start("simulator", command)
         procs.start("system_under_test", sut_command(scenario))
         stop_at_collision = bool(scenario.criteria.get("no_collision")) and not args.run_on_after_collision
-        recorder = Recorder(scenario, stop_at_collision)
-        sim = Simulation(scenario, clock, recorder)
+        recorder = Recorder(scenario, stop_at_collision, stop_at_goal=not args.run_on_after_goal)
+        sim = Simulation(scenario, clock, recorder, full=args.all_reports)
         procs.wait(sim.ready, READY_TIMEOUT, "simulator services under %s" % clock)
         sim.publish_path()
         sim.start()
@@ -160,6 +188,7 @@ def run(args):
               participants or "none"))
         obstacles = world_plan.world_obstacles(scenario.world)
         _bar(0, len(scenario.seeds), "")
+        drawn = args.all_reports  # every topic of a picture is recorded (Simulation.full_feed)
         for k, seed in enumerate(scenario.seeds):
             t0 = time.monotonic()
             track = sim.run_seed(seed, PROGRESS_TIMEOUT, lambda: procs.check("seed %d" % seed))
@@ -170,6 +199,9 @@ def run(args):
             # A picture of every seed that failed a criterion (expected or not: the report shows where), or of all.
             if bad or args.all_reports or any(not r.passed for r in results[seed]):
                 from romeo.scenario import report  # matplotlib only when drawing (table.py)
+                if not args.all_reports and not drawn:
+                    track = _replayed(sim, seed, track, lambda: procs.check("seed %d again" % seed))
+                drawn = True  # from now on every seed records what its picture shows: failures come in runs
                 report.write_seed(os.path.join(report_dir, "seed_%d.png" % seed), scenario, track, results[seed],
                                   obstacles)
             if args.outcomes:
@@ -191,11 +223,24 @@ def run(args):
     return _finish(scenario, results, seconds, outcomes, expected, error, junit_path, report_dir)
 
 
+def _replayed(sim, seed, track, check):
+    """A seed that ran on the criteria's topics only, run again with everything its picture shows (cmd, dcx,
+    clearance, the actors): a reset to the same seed replays it bit for bit, which the ground truth of the
+    two runs must show; the second run's Track."""
+    sim.full_feed()
+    again = sim.run_seed(seed, PROGRESS_TIMEOUT, check)
+    if outcome.track_digest(again) != outcome.track_digest(track):
+        raise RuntimeError("seed %d did not replay: run again for its picture, its ground truth differs from its "
+                           "first run's (docs/scenarios.md)" % seed)
+    return again
+
+
 def _run_jobs(args, scenario, expected, junit_path, report_dir):
     """--jobs: the seeds dealt to parallel workers (jobs.py); the table, JUnit and report as one runner's."""
     sets = jobs.split(scenario.seeds, args.jobs)
     workers = jobs.Jobs(os.path.abspath(args.file), sets, os.path.join(report_dir, "logs"),
-                        _passthrough(args, os.path.abspath(report_dir)))
+                        _passthrough(args, os.path.abspath(report_dir)) +
+                        ["--manager-threads", str(jobs.manager_threads(len(sets), os.cpu_count() or 1))])
     results, seconds, outcomes = {}, {}, {}
     print("scenario %s: %d seeds in %d jobs (a roscore, simulator and system under test each), %s" % (
         scenario.name, len(scenario.seeds), len(sets),
