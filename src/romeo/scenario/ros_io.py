@@ -33,15 +33,19 @@ def _reset_type():
     return ResetSimulation
 
 
+def init_node():
+    """The runner's rospy node, once: the runner may start it early (runner._quiet_clock), else the Simulation."""
+    if not rospy.core.is_initialized():
+        rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
+
+
 class Simulation:
     """The vehicle under test (the scenario's first) and the clock whose services are under `clock`."""
 
     def __init__(self, scenario, clock, recorder, full=False):
         """full: every topic a seed's picture shows from the first seed on (--all-reports); otherwise only what
         the criteria read, until full_feed()."""
-        import rospy.core
-        if not rospy.core.is_initialized():
-            rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
+        init_node()
         self._scenario, self._clock, self._rec = scenario, clock, recorder
         ns = "/" + scenario.vehicles[0].ns
         self._ns = ns

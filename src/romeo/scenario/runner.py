@@ -129,7 +129,7 @@ def _quiet_clock(procs):
     before /use_sim_time is set (ROS reads it once, at a node's start), so neither hears /clock, a message
     every control period to each that neither needs: rosout stamps nothing, the runner times on its own
     clock (docs/performance.md#scenarios-seeds-through-reset)."""
-    import rospy
+    from romeo.scenario.ros_io import init_node
     master = rosgraph.Master("/scenario_runner")
 
     def rosout_up():
@@ -142,7 +142,7 @@ def _quiet_clock(procs):
         procs.wait(rosout_up, ROSOUT_WAIT, "rosout")
     except RuntimeError:
         pass  # a roscore without rosout, or a slow one: it then hears /clock, which costs only time
-    rospy.init_node("scenario_runner", anonymous=True, disable_signals=True)
+    init_node()
 
 
 def run(args):
